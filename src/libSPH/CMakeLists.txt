@@ -1,0 +1,18 @@
+# libSPH: the library core. Standard library, OpenMP and CUDA only, so that it
+# builds on a GPU host without a package registry.
+file(GLOB SPH_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/models/*.C)
+
+add_library(SPH SHARED ${SPH_SOURCES})
+target_include_directories(SPH PUBLIC
+    ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/core
+    ${CMAKE_CURRENT_SOURCE_DIR}/fields
+    ${CMAKE_CURRENT_SOURCE_DIR}/kernels
+    ${CMAKE_CURRENT_SOURCE_DIR}/models)
+target_link_libraries(SPH PUBLIC OpenMP::OpenMP_CXX)
+target_compile_definitions(SPH PUBLIC SPH_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(core/argList.C PROPERTIES COMPILE_DEFINITIONS SPH_GIT_COMMIT="${SPH_GIT_COMMIT}")

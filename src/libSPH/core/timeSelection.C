@@ -1,0 +1,98 @@
+#include "timeSelection.H"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace sph
+{
+
+bool isTimeName(const std::string& name, double& value)
+{
+    if (name.empty() || !(std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-' || name[0] == '.'))
+    {
+        return false;
+    }
+    char* end = nullptr;
+    value = std::strtod(name.c_str(), &end);
+    return end && *end == '\0' && std::isfinite(value);
+}
+
+std::vector<TimeDir> listTimes(const std::string& caseDir)
+{
+    std::vector<TimeDir> times;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(caseDir, ec))
+    {
+        double v;
+        const std::string name = e.path().filename().string();
+        if (e.is_directory() && isTimeName(name, v))
+        {
+            times.push_back({v, name});
+        }
+    }
+    std::sort(times.begin(), times.end(), [](const TimeDir& a, const TimeDir& b) { return a.value < b.value; });
+    return times;
+}
+
+static double parseValue(const std::string& s, const std::string& spec)
+{
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || !end || *end != '\0')
+    {
+        throw std::invalid_argument("'" + s + "' in time selection '" + spec + "' is not a number");
+    }
+    return v;
+}
+
+std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::string& spec)
+{
+    if (spec.empty())
+    {
+        return times;
+    }
+    struct Range { double lo, hi; };
+    std::vector<Range> ranges;
+    std::stringstream ss(spec);
+    for (std::string item; std::getline(ss, item, ',');)
+    {
+        item.erase(std::remove(item.begin(), item.end(), ' '), item.end());
+        if (item.empty())
+        {
+            continue;
+        }
+        const auto colon = item.find(':');
+        if (colon == std::string::npos)
+        {
+            const double v = parseValue(item, spec);
+            ranges.push_back({v, v});
+        }
+        else
+        {
+            const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
+            ranges.push_back({a.empty() ? -HUGE_VAL : parseValue(a, spec), b.empty() ? HUGE_VAL : parseValue(b, spec)});
+        }
+    }
+    std::vector<TimeDir> out;
+    for (const TimeDir& t : times)
+    {
+        const double tol = 1e-9 * std::max(1.0, std::abs(t.value));
+        for (const Range& r : ranges)
+        {
+            if (t.value >= r.lo - tol && t.value <= r.hi + tol)
+            {
+                out.push_back(t);
+                break;
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace sph

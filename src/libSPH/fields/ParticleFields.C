@@ -1,0 +1,115 @@
+#include "ParticleFields.H"
+#include "ParticleKind.H"
+#include "error.H"
+
+namespace sph
+{
+
+void ParticleFields::resize(std::size_t n)
+{
+    position.resize(n);
+    U.resize(n);
+    rho.resize(n);
+    p.resize(n);
+    mass.resize(n);
+    h.resize(n);
+    phase.resize(n);
+    kind.resize(n);
+    for (auto& f : extraScalars)
+    {
+        f.second.resize(n);
+    }
+    for (auto& f : extraVectors)
+    {
+        f.second.resize(n);
+    }
+}
+
+void ParticleFields::reserve(std::size_t n)
+{
+    position.reserve(n);
+    U.reserve(n);
+    rho.reserve(n);
+    p.reserve(n);
+    mass.reserve(n);
+    h.reserve(n);
+    phase.reserve(n);
+    kind.reserve(n);
+}
+
+void ParticleFields::append(const Vector& x, const Vector& u, double rho_, double p_, double m,
+                            double h_, int ph, int k)
+{
+    position.push_back(x);
+    U.push_back(u);
+    rho.push_back(rho_);
+    p.push_back(p_);
+    mass.push_back(m);
+    h.push_back(h_);
+    phase.push_back(ph);
+    kind.push_back(k);
+    for (auto& f : extraScalars)
+    {
+        f.second.push_back(0);
+    }
+    for (auto& f : extraVectors)
+    {
+        f.second.push_back(Vector());
+    }
+}
+
+void ParticleFields::checkSizes() const
+{
+    const std::size_t n = size();
+    auto check = [n](const std::string& name, std::size_t m) {
+        if (m != n)
+        {
+            throw FatalError("Particle field '" + name + "' has " + std::to_string(m)
+                             + " values but there are " + std::to_string(n) + " particles");
+        }
+    };
+    check("U", U.size());
+    check("rho", rho.size());
+    check("p", p.size());
+    check("mass", mass.size());
+    check("h", h.size());
+    check("phase", phase.size());
+    check("kind", kind.size());
+    for (const auto& f : extraScalars)
+    {
+        check(f.first, f.second.size());
+    }
+    for (const auto& f : extraVectors)
+    {
+        check(f.first, f.second.size());
+    }
+}
+
+std::vector<std::size_t> ParticleFields::countByKind() const
+{
+    std::vector<std::size_t> count(nParticleKinds, 0);
+    for (int k : kind)
+    {
+        if (k >= 0 && k < nParticleKinds)
+        {
+            ++count[static_cast<std::size_t>(k)];
+        }
+    }
+    return count;
+}
+
+std::vector<std::size_t> ParticleFields::countFluidByPhase() const
+{
+    std::vector<std::size_t> count(phaseNames.size(), 0);
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        if (kind[i] == static_cast<int>(ParticleKind::fluid) && phase[i] >= 0
+            && static_cast<std::size_t>(phase[i]) < count.size())
+        {
+            ++count[static_cast<std::size_t>(phase[i])];
+        }
+    }
+    return count;
+}
+
+} // namespace sph
