@@ -121,7 +121,8 @@ TEST(Expression, ConstantsAndScientificNotation)
     EXPECT_DOUBLE_EQ(Expression("e").value(Vector()), std::exp(1.0));
     // The constant e must not break number literals with exponents.
     EXPECT_DOUBLE_EQ(Expression("1e-3 + 2.5E2").value(Vector()), 250.001);
-    EXPECT_DOUBLE_EQ(Expression("_pi").value(Vector()), pi);
+    // muparser's own _pi has only 13 digits; pi must be the double nearest.
+    EXPECT_EQ(Expression("pi").value(Vector()), pi);
 }
 
 TEST(Expression, Functions)
@@ -204,8 +205,9 @@ TEST(ExpressionErrors, UnexpectedEnd)
 {
     const ExpressionError err = expectError([] { Expression("1 +"); });
     EXPECT_THAT(err.what(), StartsWith("in expression \"1 +\": "));
-    EXPECT_THAT(err.what(), HasSubstr("Unexpected end of expression at position 3"));
-    EXPECT_EQ(err.position(), 3);
+    // muparser counts the end one past the last character.
+    EXPECT_THAT(err.what(), HasSubstr("Unexpected end of expression at position 4"));
+    EXPECT_EQ(err.position(), 4);
 }
 
 TEST(ExpressionErrors, UnknownFunction)

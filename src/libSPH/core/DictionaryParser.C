@@ -449,9 +449,17 @@ std::string DictionaryParser::expandInString(const Token& t, const std::string& 
             throw FatalIOError("Undefined macro $" + name + " in string \"" + s + "\" of entry '" + keyword + "'",
                                t.fileName(), t.line, keyword);
         }
-        // The macro's spelling, in parentheses when it is more than one token.
-        const std::string text = e->valueText();
-        out += e->tokens().size() == 1 ? text : "(" + text + ")";
+        // A number or word as spelt; a string's contents or several tokens in
+        // parentheses, so that "2*$expr" keeps its meaning.
+        const auto& tokens = e->tokens();
+        if (tokens.size() == 1 && !tokens[0].isString())
+        {
+            out += tokens[0].text;
+        }
+        else
+        {
+            out += "(" + (tokens.size() == 1 ? tokens[0].text : e->valueText()) + ")";
+        }
         const std::size_t consumed = (s[i + 1] == '{') ? (j - i) : (1 + tried.size());
         i += consumed - 1;
     }

@@ -4,7 +4,8 @@
 //
 // Names known to an expression:
 //   variables  x, y, z, t        (set for each evaluation)
-//   constants  pi, e             (plus muparser's own _pi, _e)
+//   constants  pi, e             (pi to full double precision: muparser's
+//                                 own _pi has only 13 digits)
 //              and the named constants given to the constructor
 //   operators  + - * / ^, comparisons < <= > >= == !=, && ||, c ? a : b
 //   functions  those muparser defines: sin cos tan asin acos atan atan2

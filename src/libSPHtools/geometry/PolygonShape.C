@@ -5,9 +5,15 @@
 #ifndef BOOST_ALLOW_DEPRECATED_HEADERS
 #define BOOST_ALLOW_DEPRECATED_HEADERS
 #endif
+// GCC 12 reports a -Wmaybe-uninitialized inside Boost 1.74's is_valid (a
+// rescale factor that every path sets) once it is inlined into this file;
+// the warning is placed at the Boost line, so it is silenced there only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
 
 #include <cmath>
 #include <stdexcept>
@@ -101,7 +107,8 @@ PolygonShape::PolygonShape(const std::vector<Vector>& points, double zMin, doubl
         );
     }
     std::string reason;
-    if (!bg::is_valid(impl->polygon, reason))
+    const bool valid = bg::is_valid(impl->polygon, reason);
+    if (!valid)
     {
         throw std::invalid_argument(name + ": not a valid simple polygon: " + reason);
     }

@@ -1,0 +1,2 @@
+add_executable(sphParticles sphParticles.C)
+target_link_libraries(sphParticles SPHtools)

@@ -1,0 +1,45 @@
+#pragma once
+// constant/phaseProperties: the fluids of a case and their constants.
+//
+//   phases (water oil);
+//   water { rho0 [1 -3 0 0 0 0 0] 1000; nu [0 2 -1 0 0 0 0] 1e-6; c0 20; gamma 7; }
+//
+// rho0 is required; the rest are optional here and required by the models
+// that use them (the solver checks).
+#include "Dictionary.H"
+
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+struct Phase
+{
+    std::string name;
+    double rho0 = 0;
+    double gamma = 7;
+    double c0 = 0;      // 0 = not given
+    double nu = 0;      // kinematic viscosity, 0 = not given
+};
+
+class PhaseProperties
+{
+public:
+    explicit PhaseProperties(const Dictionary& dict);
+    static PhaseProperties read(const std::string& caseDir);  // <case>/constant/phaseProperties
+
+    const std::vector<Phase>& phases() const { return phases_; }
+    std::size_t size() const { return phases_.size(); }
+    const Phase& operator[](std::size_t i) const { return phases_[i]; }
+    // -1 when unknown.
+    int index(const std::string& name) const;
+    std::vector<std::string> names() const;
+    const Dictionary& dict() const { return dict_; }
+
+private:
+    Dictionary dict_;
+    std::vector<Phase> phases_;
+};
+
+} // namespace sph

@@ -1,0 +1,1 @@
+fromConstant 8;

@@ -1,0 +1,1 @@
+fromSystem  7;

@@ -1,0 +1,2 @@
+level1      1;
+#include "sub/nested2.inc"

@@ -1,0 +1,3 @@
+// no header: a bare list of entries
+nIter       10;
+tolerance   1e-6;
