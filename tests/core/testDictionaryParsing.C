@@ -270,31 +270,43 @@ other 5;
 TEST(DictionaryParsing, regexKeywords)
 {
     const auto d = Dictionary::parse(R"(
+".*"        0;
 "(left|right)Wall"
 {
     type wall;
 }
 "p.*"       1;
 pIn         2;
-".*"        0;
+"pOut|pX"   5;
 "a.*"       10;
 "inlet_[0-9]+" { u (1 0 0); }
+"(left|right)Wall" { n 2; }
 )",
                                      "parsing/regex.dict");
     ASSERT_NE(d.findDict("leftWall"), nullptr);
     EXPECT_EQ(d.subDict("rightWall").get<std::string>("type"), "wall");
-    EXPECT_EQ(d.findDict("topWall"), nullptr);
+    // A duplicate pattern sub-dictionary merges like any other.
+    EXPECT_EQ(d.subDict("rightWall").get<int>("n"), 2);
+    // ".*" matches anything, but later patterns are tried first.
+    EXPECT_FALSE(d.isDict("topWall"));
+    EXPECT_EQ(d.get<int>("topWall"), 0);
     // An exact keyword wins over any pattern, wherever it is.
     EXPECT_EQ(d.get<int>("pIn"), 2);
-    // Patterns are tried last first: ".*" comes after "p.*".
-    EXPECT_EQ(d.get<int>("pOut"), 0);
+    // Patterns are tried last first.
+    EXPECT_EQ(d.get<int>("pOut"), 5);
+    EXPECT_EQ(d.get<int>("pFoo"), 1);
     EXPECT_EQ(d.get<int>("abc"), 10);
     EXPECT_EQ(d.get<int>("zzz"), 0);
     // The pattern must match the whole keyword.
     EXPECT_EQ(d.subDict("inlet_12").get<Vector>("u"), Vector(1, 0, 0));
-    EXPECT_EQ(d.findDict("inlet_"), nullptr);
+    EXPECT_FALSE(d.isDict("inlet_"));
+    EXPECT_FALSE(d.isDict("xinlet_1"));
+    // A pattern entry is also found by its own spelling.
     EXPECT_TRUE(d.lookupEntry("p.*").isPattern());
+    EXPECT_TRUE(d.lookupEntry("(left|right)Wall").isPattern());
+    EXPECT_TRUE(d.lookupEntry("(left|right)Wall").isDict());
     EXPECT_FALSE(d.lookupEntry("pIn").isPattern());
+    EXPECT_EQ(d.size(), 7u);
 }
 
 TEST(DictionaryParsing, invalidRegexKeywordMatchesOnlyItself)

@@ -2,6 +2,7 @@
 // and compared value by value with the particles it came from.
 #include "TimeDirectory.H"
 #include "VTKParticleWriter.H"
+#include "error.H"
 #include "vtkTestCase.H"
 
 #include <vtkCellArray.h>

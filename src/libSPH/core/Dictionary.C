@@ -50,9 +50,12 @@ const std::string& Dictionary::fileName() const
 
 const Entry* Dictionary::findEntry(const std::string& key) const
 {
+    // The exact spelling first, patterns included (as OpenFOAM's hashed
+    // look-up does): "(left|right)Wall" does not match itself as a regex, but
+    // set(), remove(), merging and fatal() all need to find it by its name.
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
     {
-        if (!it->isPattern() && it->keyword() == key)
+        if (it->keyword() == key)
         {
             used_.insert(key);
             return &*it;
@@ -72,12 +75,8 @@ const Entry* Dictionary::findEntry(const std::string& key) const
             }
             catch (const std::regex_error&)
             {
-                // A quoted keyword that is not a valid pattern matches only itself.
-                if (it->keyword() == key)
-                {
-                    used_.insert(key);
-                    return &*it;
-                }
+                // A quoted keyword that is not a valid pattern matches only
+                // itself, which the loop above has tried.
             }
         }
     }
@@ -174,12 +173,11 @@ std::vector<std::string> Dictionary::keys() const
 
 void Dictionary::fatal(const std::string& key, const std::string& message) const
 {
-    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
+    // findEntry, not the exact keyword: an entry matched by a "pattern" is
+    // the one the message is about.
+    if (const Entry* e = findEntry(key))
     {
-        if (it->keyword() == key)
-        {
-            throw FatalIOError(message, it->fileName(), it->line(), key);
-        }
+        throw FatalIOError(message, e->fileName(), e->line(), key);
     }
     // Missing keyword: point at the dictionary that should hold it.
     std::string where = fileName();

@@ -2,8 +2,11 @@
 #include "Tokeniser.H"
 #include "error.H"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace sph
@@ -110,7 +113,10 @@ void DictionaryParser::parseEntries(const std::vector<Token>& tokens, std::size_
                                        + e->keyword() + "' is a primitive entry",
                                    t.fileName(), t.line, t.text);
             }
-            into.merge(e->dict());
+            // Merge a copy: the merge may replace the entry that holds the
+            // source (e.g. "a { a 1; } $a;").
+            const Dictionary source = e->dict();
+            into.merge(source);
             ++pos;
         }
         else if (t.isWord() || t.isString())
@@ -126,9 +132,15 @@ void DictionaryParser::parseEntries(const std::vector<Token>& tokens, std::size_
     }
     if (open)
     {
+        // The keyword is what the name adds to the enclosing scope's name (a
+        // keyword such as "wall.*" may itself hold dots).
+        const std::string& parent = scopes_.size() >= 2 ? scopes_[scopes_.size() - 2]->name() : "";
+        const std::string keyword = !parent.empty() && into.name().compare(0, parent.size() + 1, parent + ".") == 0
+            ? into.name().substr(parent.size() + 1)
+            : into.name().substr(into.name().rfind('.') + 1);
         throw FatalIOError("Dictionary '" + into.name() + "' opened at line " + std::to_string(open->line)
                                + " is not closed: '}' missing before the end of the file",
-                           open->fileName(), open->line, into.name().substr(into.name().rfind('.') + 1));
+                           open->fileName(), open->line, keyword);
     }
 }
 
@@ -233,18 +245,28 @@ void DictionaryParser::parseDirective(const std::vector<Token>& tokens, std::siz
                                + " levels (a file including itself?): \"" + path + "\"",
                            d.fileName(), d.line, d.text);
     }
-    // An included file's own FoamFile header does not belong to the includer.
-    const bool hadHeader = into.findEntry("FoamFile") != nullptr;
-    Dictionary header;
-    if (hadHeader)
+    // An included file's own FoamFile header does not belong to the includer:
+    // keep the includer's header as it was, and where it was (first, for
+    // write()). Exact keyword only: a pattern such as ".*" is not a header.
+    std::size_t headerAt = into.entries_.size();
+    for (std::size_t i = 0; i < into.entries_.size(); ++i)
     {
-        header = into.subDict("FoamFile");
+        if (into.entries_[i].keyword() == "FoamFile" && into.entries_[i].isDict())
+        {
+            headerAt = i;
+        }
+    }
+    std::optional<Entry> header;
+    if (headerAt < into.entries_.size())
+    {
+        header = into.entries_[headerAt];
     }
     parseFile(path, into, &d);
     into.remove("FoamFile");
-    if (hadHeader)
+    if (header)
     {
-        into.set(Entry("FoamFile", header));
+        headerAt = std::min(headerAt, into.entries_.size());
+        into.entries_.insert(into.entries_.begin() + static_cast<std::ptrdiff_t>(headerAt), *header);
     }
     --includeDepth_;
 }
@@ -340,6 +362,11 @@ void DictionaryParser::parseKeywordEntry(const std::vector<Token>& tokens, std::
     {
         Dictionary copy = dictMacro->dict();
         copy.setName(into.name() + "." + key.text);
+        // The copy is an entry here, as a primitive macro's tokens are: its
+        // own errors (e.g. a missing keyword) point at this line.
+        copy.file_ = key.file;
+        copy.startLine_ = key.line;
+        copy.endLine_ = tokens[pos - 1].line;
         into.set(Entry(key.text, copy, pattern));
         return;
     }
@@ -419,7 +446,9 @@ std::string DictionaryParser::expandInString(const Token& t, const std::string& 
                 name += s[j++];
             }
         }
-        // Longest defined name wins: "$L.5" is $L followed by ".5" unless "L.5" resolves.
+        // Longest defined name wins: "$L.5" is $L followed by ".5" unless "L.5"
+        // resolves. "${a.b}" is delimited: it means a.b or nothing.
+        const bool braced = s[i + 1] == '{';
         const Entry* e = nullptr;
         std::string tried = name;
         while (!tried.empty())
@@ -430,7 +459,7 @@ std::string DictionaryParser::expandInString(const Token& t, const std::string& 
                 break;
             }
             const auto dot = tried.find_last_of('.');
-            if (dot == std::string::npos)
+            if (braced || dot == std::string::npos)
             {
                 tried.clear();
                 break;
@@ -460,7 +489,7 @@ std::string DictionaryParser::expandInString(const Token& t, const std::string& 
         {
             out += "(" + (tokens.size() == 1 ? tokens[0].text : e->valueText()) + ")";
         }
-        const std::size_t consumed = (s[i + 1] == '{') ? (j - i) : (1 + tried.size());
+        const std::size_t consumed = braced ? (j - i) : (1 + tried.size());
         i += consumed - 1;
     }
     return out;

@@ -111,7 +111,8 @@ long EntryRead<long>::read(TokenCursor& c)
 
 int EntryRead<int>::read(TokenCursor& c)
 {
-    if (!c.atEnd() && c.peek().isNumber() && std::abs(c.peek().number) > INT_MAX)
+    // Compare with both limits: |INT_MIN| is INT_MAX + 1.
+    if (!c.atEnd() && c.peek().isNumber() && (c.peek().number > INT_MAX || c.peek().number < INT_MIN))
     {
         c.failExpected("an integer within +-" + std::to_string(INT_MAX));
     }

@@ -229,14 +229,68 @@ char Tokeniser::peekChar()
     return pos_ < text_.size() ? text_[pos_] : '\0';
 }
 
+// The keyword of the entry that the last of 'tokens' belongs to, or "" when
+// they end between entries: the tokeniser knows no keywords, but its errors
+// (an unterminated string or comment) should name one, as the others do.
+static std::string openEntryKeyword(const std::vector<Token>& tokens)
+{
+    std::string keyword;
+    std::size_t nValue = 0;  // tokens of the value read so far
+    int depth = 0;           // brackets open in the value
+    for (const Token& t : tokens)
+    {
+        const bool punct = t.type == Token::Type::Punct;
+        if (keyword.empty())
+        {
+            // ';' and '}' between entries open none.
+            if (!punct)
+            {
+                keyword = t.text;
+                nValue = 0;
+                depth = 0;
+            }
+            continue;
+        }
+        if (depth == 0
+            && (t.isPunct(';') || t.isPunct('}') || (nValue == 0 && t.isPunct('{'))))
+        {
+            // End of the entry, or "keyword {" opening a sub-dictionary.
+            keyword.clear();
+            continue;
+        }
+        if (t.isPunct('(') || t.isPunct('[') || t.isPunct('{'))
+        {
+            ++depth;
+        }
+        else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}'))
+        {
+            --depth;
+        }
+        ++nValue;
+        if (keyword[0] == '#' && depth == 0)
+        {
+            // A directive takes one argument and no ';'.
+            keyword.clear();
+        }
+    }
+    return keyword;
+}
+
 std::vector<Token> Tokeniser::all(const std::string& text, std::shared_ptr<const std::string> file)
 {
     Tokeniser tok(text, std::move(file));
     std::vector<Token> tokens;
     Token t;
-    while (tok.next(t))
+    try
     {
-        tokens.push_back(t);
+        while (tok.next(t))
+        {
+            tokens.push_back(t);
+        }
+    }
+    catch (const FatalIOError& e)
+    {
+        throw FatalIOError(e.message(), e.file(), e.line(), openEntryKeyword(tokens));
     }
     return tokens;
 }

@@ -118,7 +118,7 @@ ExpressionError translate
     if (err.GetCode() == mu::ecUNASSIGNABLE_TOKEN && isName(token, parser.ValidNameChars()))
     {
         bool called = false;
-        if (pos >= 0 && text.compare(pos, token.size(), token) == 0)
+        if (pos >= 0 && static_cast<std::size_t>(pos) <= text.size() && text.compare(pos, token.size(), token) == 0)
         {
             const std::size_t next = text.find_first_not_of(" \t", pos + token.size());
             called = next != std::string::npos && text[next] == '(';

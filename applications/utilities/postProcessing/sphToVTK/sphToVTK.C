@@ -61,8 +61,9 @@ static int convert(ArgList& args)
         std::cout << "Time = " << t.name << "  particles: " << f.size() << "  -> VTK/" << file
                   << (args.dryRun() ? "  (dry run: not written)" : "") << std::endl;
     }
+    const std::size_t nSeries = writer.seriesEntries(converted).size();
     std::cout << '\n' << (args.dryRun() ? "Would write" : "Wrote") << " VTK/" << writer.seriesFileName() << " ("
-              << writer.seriesEntries(converted).size() << " times)\n\nEnd\n";
+              << nSeries << (nSeries == 1 ? " time" : " times") << ")\n\nEnd\n";
     return 0;
 }
 

@@ -1,0 +1,5 @@
+file(GLOB TEST_GENERATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+add_executable(testGeneration ${TEST_GENERATION_SOURCES})
+target_link_libraries(testGeneration SPHtools GTest::gtest_main)
+set_target_properties(testGeneration PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+gtest_discover_tests(testGeneration)
