@@ -1,1 +1,10 @@
-# placeholder until the app tests land
+# The applications run as a user runs them: exit status, messages, and
+# what is (not) left on disk.
+add_executable(testApplications testApplications.C)
+target_link_libraries(testApplications SPH GTest::gtest_main)
+set_target_properties(testApplications PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(testApplications PRIVATE
+    SPH_BIN_DIR="${SPH_BIN_DIR}"
+    SPH_TUTORIALS_DIR="${PROJECT_SOURCE_DIR}/tutorials")
+add_dependencies(testApplications sphParticles sphToVTK)
+gtest_discover_tests(testApplications)

@@ -290,7 +290,18 @@ void Dictionary::set(Entry e)
 void Dictionary::set(const std::string& key, const std::string& valueText)
 {
     auto file = std::make_shared<const std::string>("<set " + key + ">");
-    set(Entry(key, Tokeniser::all(valueText, file), file, 1));
+    std::vector<Token> tokens;
+    try
+    {
+        tokens = Tokeniser::all(valueText, file);
+    }
+    catch (const FatalIOError& e)
+    {
+        // The text is a value: the error is about this keyword, not about a
+        // word of the text that the tokeniser took for one.
+        throw FatalIOError(e.message(), e.file(), e.line(), key);
+    }
+    set(Entry(key, std::move(tokens), file, 1));
 }
 
 void Dictionary::merge(const Dictionary& other)

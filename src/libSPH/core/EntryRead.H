@@ -68,7 +68,8 @@ struct EntryRead<std::vector<T>>
             && (c.peekAt(1).isPunct('(') || c.peekAt(1).isPunct('{')))
         {
             const Token& n = c.take();
-            if (!n.integer || n.number < 0)
+            // Also beyond what a long holds, where the conversion is undefined.
+            if (!n.integer || n.number < 0 || n.number > 9.0e18)
             {
                 c.fail("List size " + n.text + " of entry '" + c.keyword()
                            + "' is not a non-negative integer",
