@@ -60,7 +60,12 @@ if(SPH_BUILD_UTILITIES)
 endif()
 add_subdirectory(applications)
 
+enable_testing()
 if(SPH_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
+endif()
+# The GPU tests need no GoogleTest, so that they build on a GPU host that has
+# only CMake and nvcc; they skip (exit 77) where no GPU is present.
+if(SPH_HAVE_CUDA)
+    add_subdirectory(tests/gpu)
 endif()

@@ -66,6 +66,12 @@ const std::vector<BadInput> badInputs{
      {"Unterminated string"}},
     {"unterminatedStringInList", "a 1;\nnames\n(\n    one\n    \"two;\n);\n", nullptr, 5, "names",
      {"Unterminated string"}},
+    {"unterminatedStringAfterDirective", "a 1;\n#remove a\nb \"abc\n", nullptr, 3, "b", {"Unterminated string"}},
+    {"unterminatedStringAfterSubDictionary", "sub { x 1; }\nc \"abc\n", nullptr, 2, "c", {"Unterminated string"}},
+    {"unterminatedStringInUniformList", "a 1;\nl 3{\"abc};\n", nullptr, 2, "l", {"Unterminated string"}},
+    {"unterminatedStringInListOfDictionaries", "f\n(\n    { a \"x; }\n);\n", nullptr, 3, "f",
+     {"Unterminated string"}},
+    {"unterminatedStringAsKeyword", "a 1;\n\"abc\n", nullptr, 2, "", {"Unterminated string"}},
     {"unterminatedComment", "a 1;\nb 2 /* comment\nnever closed;\n", nullptr, 2, "b",
      {"Unterminated /* comment", "line 2"}},
     {"unterminatedCommentBetweenEntries", "a 1;\n\n/* comment\nb 2;\n", nullptr, 3, "",
@@ -90,6 +96,8 @@ const std::vector<BadInput> badInputs{
      {"Unknown directive #inclde"}, "unknownDirective.inc"},
     {"includeCycle", "a 1;\n#include \"selfInclude.dict\"\n", nullptr, 2, "#include",
      {"nested deeper than", "selfInclude.dict"}, "selfInclude.dict"},
+    {"unclosedBraceInIncludedFile", "outer\n{\n    #include \"unclosedBrace.inc\"\n}\n", nullptr, 3, "sub",
+     {"opened at line 3", "not closed"}, "unclosedBrace.inc"},
     {"missingSemicolonInIncludedFile", "a 1;\n#include \"missingSemicolon.inc\"\n", nullptr, 3, "y",
      {"'y'", "not terminated by ';'"}, "missingSemicolon.inc"},
     {"unterminatedStringInIncludedFile", "a 1;\nsub\n{\n    #include \"unterminatedString.inc\"\n}\n", nullptr,
@@ -154,6 +162,10 @@ const std::vector<BadInput> badInputs{
      2, "l", {"'}'", "number 2"}},
     {"negativeListSize", "a 1;\nl -2(1 2);\n", [](const Dictionary& d) { d.get<std::vector<double>>("l"); }, 2,
      "l", {"-2", "non-negative integer"}},
+    {"hugeListSize", "a 1;\nl 99999999999999999999(1 2);\n",
+     [](const Dictionary& d) { d.get<std::vector<double>>("l"); }, 2, "l", {"99999999999999999999", "non-negative"}},
+    {"hugeUniformListSize", "a 1;\nl\n    99999999999999999999{1};\n",
+     [](const Dictionary& d) { d.get<std::vector<double>>("l"); }, 3, "l", {"99999999999999999999", "non-negative"}},
     {"realListSize", "l 2.5(1 2);\n", [](const Dictionary& d) { d.get<std::vector<double>>("l"); }, 1, "l",
      {"2.5", "non-negative integer"}},
     {"listElementOfWrongType", "a 1;\nl (1 2\n   three);\n",
@@ -336,4 +348,22 @@ TEST(DictionaryErrorsFromFiles, getChoiceListsEveryValidName)
             << e.message();
         EXPECT_NE(e.message().find("Unknown kernel 'gaussan'"), std::string::npos) << e.message();
     }
+}
+
+TEST(DictionaryErrorsFromFiles, setWithMalformedValueNamesTheKeyword)
+{
+    Dictionary d;
+    try
+    {
+        d.set("label", "(1 \"abc");
+        FAIL() << "no error";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.keyword(), "label");
+        EXPECT_EQ(e.file(), "<set label>");
+        EXPECT_EQ(e.line(), 1);
+        EXPECT_NE(e.message().find("Unterminated string"), std::string::npos) << e.message();
+    }
+    EXPECT_FALSE(d.found("label"));
 }

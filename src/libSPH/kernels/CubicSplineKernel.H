@@ -1,0 +1,56 @@
+#pragma once
+// Cubic spline kernel (Monaghan and Lattanzio 1985), the paper's alternative
+// to eq. 4: W = alpha_D [1 - 3/2 q^2 + 3/4 q^3] for q < 1, alpha_D/4 (2 - q)^3
+// for 1 <= q < 2, with alpha_D = 10/(7 pi h^2) in 2-D and 1/(pi h^3) in 3-D.
+#include "hostDevice.H"
+
+namespace sph
+{
+
+template<int Dim, class Real = double>
+struct CubicSplineKernel
+{
+    static_assert(Dim == 2 || Dim == 3, "2-D or 3-D");
+
+    static constexpr Real support = 2;
+
+    SPH_HD static Real alpha(Real h)
+    {
+        constexpr Real pi = Real(3.14159265358979323846);
+        return Dim == 2 ? Real(10) / (Real(7) * pi * h * h) : Real(1) / (pi * h * h * h);
+    }
+
+    SPH_HD static Real W(Real r, Real h)
+    {
+        const Real q = r / h;
+        if (q >= support)
+        {
+            return 0;
+        }
+        if (q < 1)
+        {
+            return alpha(h) * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
+        }
+        const Real b = 2 - q;
+        return alpha(h) * Real(0.25) * b * b * b;
+    }
+
+    // grad_i W_ij = F(r, h) (r_i - r_j), F = (dW/dq) / (h r).
+    SPH_HD static Real gradFactor(Real r, Real h)
+    {
+        const Real q = r / h;
+        if (q >= support)
+        {
+            return 0;
+        }
+        if (q < 1)
+        {
+            // dW/dq / q = alpha (-3 + 9/4 q): finite at q = 0.
+            return alpha(h) * (Real(-3) + Real(2.25) * q) / (h * h);
+        }
+        const Real b = 2 - q;
+        return alpha(h) * Real(-0.75) * b * b / (h * h * q);
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,5 @@
+add_executable(gpuPhysicsFunctions gpuPhysicsFunctions.cu)
+target_link_libraries(gpuPhysicsFunctions SPH)
+set_target_properties(gpuPhysicsFunctions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME gpuPhysicsFunctions COMMAND gpuPhysicsFunctions)
+set_tests_properties(gpuPhysicsFunctions PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
