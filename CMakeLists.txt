@@ -30,6 +30,10 @@ add_compile_options(-Wall -Wextra)
 execute_process(COMMAND git describe --always --dirty --abbrev=12
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     OUTPUT_VARIABLE SPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SPH_GIT_COMMIT AND DEFINED ENV{SPH_GIT_COMMIT})
+    # A copy of the tree without .git (a GPU host) is told its commit.
+    set(SPH_GIT_COMMIT "$ENV{SPH_GIT_COMMIT}")
+endif()
 if(NOT SPH_GIT_COMMIT)
     set(SPH_GIT_COMMIT "unknown")
 endif()

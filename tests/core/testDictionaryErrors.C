@@ -71,6 +71,7 @@ const std::vector<BadInput> badInputs{
     {"unterminatedStringInUniformList", "a 1;\nl 3{\"abc};\n", nullptr, 2, "l", {"Unterminated string"}},
     {"unterminatedStringInListOfDictionaries", "f\n(\n    { a \"x; }\n);\n", nullptr, 3, "f",
      {"Unterminated string"}},
+    {"unterminatedStringAfterMacroMerge", "a { x 1; }\n$a\nb \"abc\n", nullptr, 3, "b", {"Unterminated string"}},
     {"unterminatedStringAsKeyword", "a 1;\n\"abc\n", nullptr, 2, "", {"Unterminated string"}},
     {"unterminatedComment", "a 1;\nb 2 /* comment\nnever closed;\n", nullptr, 2, "b",
      {"Unterminated /* comment", "line 2"}},

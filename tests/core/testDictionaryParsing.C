@@ -648,6 +648,7 @@ nu          [0 2 -1 0 0 0 0] 1e-6;
 rho         rho [kg/m^3] 1000;
 "(left|right)Wall" { type wall; }
 novalue     ;
+functions   ( { type probes; n 2; } named { type "forces"; patches (a b); } );
 outer
 {
     inner
@@ -681,6 +682,12 @@ outer
     EXPECT_EQ(r.subDict("leftWall").get<std::string>("type"), "wall");
     EXPECT_TRUE(r.lookupEntry("(left|right)Wall").isPattern());
     EXPECT_TRUE(r.lookupEntry("novalue").tokens().empty());
+    const auto functions = r.getDictList("functions");
+    ASSERT_EQ(functions.size(), 2u);
+    EXPECT_EQ(functions[0].get<int>("n"), 2);
+    EXPECT_EQ(functions[1].name(), "parsing/roundTrip.written.named");
+    EXPECT_EQ(functions[1].get<std::string>("type"), "forces");
+    EXPECT_EQ(functions[1].get<std::vector<std::string>>("patches"), (std::vector<std::string>{"a", "b"}));
     EXPECT_EQ(r.subDict("outer").subDict("inner").subDict("deepest").get<int>("x"), 1);
     EXPECT_EQ(r.subDict("outer").subDict("inner").get<std::vector<Vector>>("list"),
               (std::vector<Vector>{{0, 0, 0}, {1, 1, 1}}));

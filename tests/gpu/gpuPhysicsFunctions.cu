@@ -65,13 +65,22 @@ int compare(const char* name, double tolerance)
         std::printf("kernel failed: %s\n", cudaGetErrorString(err));
         return 1;
     }
+    // Differences relative to each quantity's own scale (its largest value):
+    // p = B[(rho/rho0)^7 - 1] is near zero at rho0, where a relative error
+    // per value would measure the cancellation, not the device.
     double worst = 0;
-    for (std::size_t k = 0; k < host.size(); ++k)
+    for (int q = 0; q < nQuantities; ++q)
     {
-        const double scale = std::fmax(1.0, std::fabs(double(host[k])));
-        worst = std::fmax(worst, std::fabs(double(host[k]) - double(device[k])) / scale);
+        double scale = 0, diff = 0;
+        for (int i = 0; i < nValues; ++i)
+        {
+            const std::size_t k = std::size_t(nQuantities) * i + q;
+            scale = std::fmax(scale, std::fabs(double(host[k])));
+            diff = std::fmax(diff, std::fabs(double(host[k]) - double(device[k])));
+        }
+        worst = std::fmax(worst, diff / std::fmax(scale, 1e-300));
     }
-    std::printf("%-8s %d values x %d quantities: largest relative difference host/device %.3e (tolerance %.1e) %s\n",
+    std::printf("%-8s %d values x %d quantities: largest host/device difference relative to each quantity's scale %.3e (tolerance %.1e) %s\n",
                 name, nValues, nQuantities, worst, tolerance, worst <= tolerance ? "ok" : "FAILED");
     return worst <= tolerance ? 0 : 1;
 }

@@ -242,8 +242,9 @@ static std::string openEntryKeyword(const std::vector<Token>& tokens)
         const bool punct = t.type == Token::Type::Punct;
         if (keyword.empty())
         {
-            // ';' and '}' between entries open none.
-            if (!punct)
+            // ';' and '}' between entries open none, nor does "$dict" (a
+            // merge, complete in itself).
+            if (!punct && !(t.isWord() && t.text[0] == '$'))
             {
                 keyword = t.text;
                 nValue = 0;
@@ -262,7 +263,7 @@ static std::string openEntryKeyword(const std::vector<Token>& tokens)
         {
             ++depth;
         }
-        else if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}'))
+        else if ((t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) && depth > 0)
         {
             --depth;
         }
