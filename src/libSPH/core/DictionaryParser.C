@@ -251,7 +251,7 @@ void DictionaryParser::parseDirective(const std::vector<Token>& tokens, std::siz
     std::size_t headerAt = into.entries_.size();
     for (std::size_t i = 0; i < into.entries_.size(); ++i)
     {
-        if (into.entries_[i].keyword() == "FoamFile" && into.entries_[i].isDict())
+        if (into.entries_[i].keyword() == "FoamFile")
         {
             headerAt = i;
         }
