@@ -4,7 +4,9 @@ file(GLOB SPH_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.C
-    ${CMAKE_CURRENT_SOURCE_DIR}/models/*.C)
+    ${CMAKE_CURRENT_SOURCE_DIR}/models/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/neighbours/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.C)
 
 add_library(SPH SHARED ${SPH_SOURCES})
 target_include_directories(SPH PUBLIC
@@ -12,7 +14,9 @@ target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/core
     ${CMAKE_CURRENT_SOURCE_DIR}/fields
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels
-    ${CMAKE_CURRENT_SOURCE_DIR}/models)
+    ${CMAKE_CURRENT_SOURCE_DIR}/models
+    ${CMAKE_CURRENT_SOURCE_DIR}/neighbours
+    ${CMAKE_CURRENT_SOURCE_DIR}/solver)
 target_link_libraries(SPH PUBLIC OpenMP::OpenMP_CXX)
 target_compile_definitions(SPH PUBLIC SPH_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(core/argList.C PROPERTIES COMPILE_DEFINITIONS SPH_GIT_COMMIT="${SPH_GIT_COMMIT}")

@@ -371,7 +371,7 @@ TEST_F(ArgListCase, CustomOptionValue)
 
 TEST_F(ArgListCase, OptionScalarOfANonNumberIsAnError)
 {
-    for (const char* value : {"abc", "2.5x", ""})
+    for (const char* value : {"abc", "2.5x", "", "nan", "inf", "1e400"})
     {
         ArgList args("sphTest", "Tests the options.");
         args.addOption("scale", "factor", "Scale factor");

@@ -245,3 +245,24 @@ nuCopy  $nu;
                                      "macros/dimensioned.dict");
     EXPECT_DOUBLE_EQ(d.getDimensioned<double>("nuCopy", dimensions::kinematicViscosity), 1e-6);
 }
+
+TEST(DictionaryMacros, scopedNameThroughPatternDictionary)
+{
+    // "inlet.*" matches "inlet1" and, as a regex, "inlet1.u" as well: the
+    // scoped name must still mean u inside the dictionary matching inlet1.
+    const auto d = Dictionary::parse(R"(
+"inlet.*"   { u 1; v (1 2 3); }
+a.b         7;
+a           { b 8; }
+x           $inlet1.u;
+y           $inlet2.v;
+z           $a.b;           // a keyword spelt with its dot wins
+)",
+                                     "macros/patternScope.dict");
+    EXPECT_EQ(d.get<int>("x"), 1);
+    EXPECT_EQ(d.get<Vector>("y"), Vector(1, 2, 3));
+    EXPECT_EQ(d.get<int>("z"), 7);
+    ASSERT_NE(d.findScoped("inletA.u"), nullptr);
+    EXPECT_EQ(d.findScoped("inletA.u")->valueText(), "1");
+    EXPECT_EQ(d.findScoped("inletA.nope"), nullptr);
+}

@@ -299,6 +299,7 @@ TEST(TimeControls, MissingEndTimeIsAnError)
     const ReadError r = readError(controlDict({{"endTime", ""}}));
     ASSERT_TRUE(r.thrown);
     EXPECT_EQ(r.keyword, "endTime");
+    EXPECT_EQ(r.line, 1);  // the first line of the dictionary that lacks it
     EXPECT_EQ(r.file, fileName);
     EXPECT_NE(r.message.find("'endTime' is undefined"), std::string::npos) << r.message;
 }
@@ -308,6 +309,7 @@ TEST(TimeControls, MissingDeltaTIsAnError)
     const ReadError r = readError(controlDict({{"deltaT", ""}}));
     ASSERT_TRUE(r.thrown);
     EXPECT_EQ(r.keyword, "deltaT");
+    EXPECT_EQ(r.line, 1);  // the first line of the dictionary that lacks it
     EXPECT_EQ(r.file, fileName);
     EXPECT_NE(r.message.find("'deltaT' is undefined"), std::string::npos) << r.message;
 }
@@ -440,6 +442,68 @@ TEST(WriteSchedule, AdjustableRunTimeKeepsAStepThatAlreadyDividesTheInterval)
     // Close to the write time the step is cut to land on it.
     EXPECT_NEAR(s.adjustDeltaT(0.09, 0.025), 0.01, 1e-15);
     EXPECT_NEAR(s.adjustDeltaT(0.07, 0.025), 0.015, 1e-15);
+}
+
+TEST(WriteSchedule, RunTimeWritesOnceForAStepLongerThanTheInterval)
+{
+    // Steps of 0.25 with writes every 0.1: one write a step, never two.
+    WriteSchedule s(WriteControl::runTime, 0.1, 0, 0);
+    std::vector<long> indices;
+    double t = 0;
+    for (long index = 1; index <= 4; ++index)
+    {
+        t += 0.25;
+        if (s.isWriteTime(index, t))
+        {
+            indices.push_back(index);
+        }
+        EXPECT_FALSE(s.isWriteTime(index, t)) << "asked twice for the same step";
+    }
+    EXPECT_EQ(indices, (std::vector<long>{1, 2, 3, 4}));
+}
+
+TEST(WriteSchedule, AdjustableRunTimeWithAStepLongerThanTheInterval)
+{
+    WriteSchedule s(WriteControl::adjustableRunTime, 0.1, 0, 0);
+    double t = 0;
+    std::vector<double> writes;
+    for (long index = 1; index <= 5; ++index)
+    {
+        const double step = s.adjustDeltaT(t, 0.25);
+        EXPECT_NEAR(step, 0.1, 1e-15);
+        t += step;
+        if (s.isWriteTime(index, t))
+        {
+            writes.push_back(t);
+        }
+    }
+    ASSERT_EQ(writes.size(), 5u);
+    for (int k = 0; k < 5; ++k)
+    {
+        EXPECT_NEAR(writes[k], 0.1 * (k + 1), 1e-12);
+    }
+}
+
+TEST(WriteSchedule, AdjustableRunTimeFromAStartTimeOffTheGrid)
+{
+    // Restart at 0.05 with writeInterval 0.1: lands on 0.15, 0.25, 0.35.
+    WriteSchedule s(WriteControl::adjustableRunTime, 0.1, 0.05, 20);
+    double t = 0.05;
+    std::vector<double> writes;
+    for (long index = 21; t < 0.35 - 1e-12; ++index)
+    {
+        const double step = s.adjustDeltaT(t, 0.03);
+        EXPECT_LE(step, 0.03);
+        t += step;
+        if (s.isWriteTime(index, t))
+        {
+            writes.push_back(t);
+        }
+    }
+    ASSERT_EQ(writes.size(), 3u);
+    EXPECT_NEAR(writes[0], 0.15, 1e-12);
+    EXPECT_NEAR(writes[1], 0.25, 1e-12);
+    EXPECT_NEAR(writes[2], 0.35, 1e-12);
 }
 
 TEST(WriteSchedule, RoundOffStillLandsOnTheWriteTime)

@@ -185,8 +185,17 @@ TEST(NumberFormat, ShortestTextRoundTripsExactly)
         const double back = std::strtod(text.c_str(), &end);
         ASSERT_EQ(*end, '\0') << text;
         ASSERT_TRUE(sameBits(back, v)) << text << " reads back as a different double";
-        // Shortest: no more significant digits than exactness needs.
-        EXPECT_EQ(significantDigits(text), fewestExactDigits(v)) << text;
+        // Shortest: no more significant digits than exactness needs (a
+        // whole number in fixed notation shows all its digits, as %f does,
+        // when that is no longer than the exponent form), and never longer
+        // than the %g text with those digits.
+        char shortest[64];
+        std::snprintf(shortest, sizeof shortest, "%.*g", fewestExactDigits(v), v);
+        EXPECT_LE(text.size(), std::strlen(shortest)) << text << " vs " << shortest;
+        if (text.find_first_of(".e") != std::string::npos)
+        {
+            EXPECT_EQ(significantDigits(text), fewestExactDigits(v)) << text;
+        }
     }
 }
 
@@ -212,6 +221,46 @@ TEST(TimeSelection, IsTimeName)
     EXPECT_FALSE(isTimeName("nan", v));
     EXPECT_FALSE(isTimeName(" 1", v));
     EXPECT_FALSE(isTimeName("-", v));
+    // Hidden directories and hexadecimal are no time names, though strtod reads them.
+    EXPECT_FALSE(isTimeName(".5", v));
+    EXPECT_FALSE(isTimeName(".0", v));
+    EXPECT_FALSE(isTimeName("0x10", v));
+    EXPECT_FALSE(isTimeName("-0X1p3", v));
+    EXPECT_FALSE(isTimeName("-inf", v));
+    EXPECT_FALSE(isTimeName("1e400", v));
+}
+
+TEST(TimeSelection, SelectingZeroPicksOnlyZeroAmongSmallTimes)
+{
+    const std::vector<TimeDir> times{{0, "0"}, {1e-10, "1e-10"}, {1e-09, "1e-09"}, {2e-09, "2e-09"}, {1, "1"}};
+    using V = std::vector<std::string>;
+    EXPECT_EQ(names(selectTimes(times, "0")), (V{"0"}));
+    EXPECT_EQ(names(selectTimes(times, "1e-10")), (V{"1e-10"}));
+    EXPECT_EQ(names(selectTimes(times, "1e-09")), (V{"1e-09"}));
+    EXPECT_EQ(names(selectTimes(times, ":1e-09")), (V{"0", "1e-10", "1e-09"}));
+    EXPECT_EQ(names(selectTimes(times, "1e-10:2e-09")), (V{"1e-10", "1e-09", "2e-09"}));
+}
+
+TEST(TimeSelection, BlanksAroundValuesAreAllowed)
+{
+    const std::vector<TimeDir> times{{0, "0"}, {0.1, "0.1"}, {0.2, "0.2"}, {12, "12"}};
+    using V = std::vector<std::string>;
+    EXPECT_EQ(names(selectTimes(times, " 0.1 , 12 ")), (V{"0.1", "12"}));
+    EXPECT_EQ(names(selectTimes(times, "0 : 0.1")), (V{"0", "0.1"}));
+    EXPECT_EQ(names(selectTimes(times, "0.2 :")), (V{"0.2", "12"}));
+    EXPECT_EQ(names(selectTimes(times, "0.1,,12")), (V{"0.1", "12"}));
+}
+
+TEST(TimeSelection, MalformedSelectionsWithoutACase)
+{
+    const std::vector<TimeDir> times{{0, "0"}, {1, "1"}, {2, "2"}, {12, "12"}};
+    // "1 2" is not 12: blanks inside a value are an error, not removed.
+    EXPECT_THROW(selectTimes(times, "1 2"), std::invalid_argument);
+    EXPECT_THROW(selectTimes(times, "nan"), std::invalid_argument);
+    EXPECT_THROW(selectTimes(times, "0:nan"), std::invalid_argument);
+    // Something given, but no value in it: an error rather than nothing selected.
+    EXPECT_THROW(selectTimes(times, ","), std::invalid_argument);
+    EXPECT_THROW(selectTimes(times, " "), std::invalid_argument);
 }
 
 TEST_F(TimeSelectionCase, ListTimesSortsNumericDirectoriesByValue)
@@ -252,7 +301,7 @@ TEST_F(TimeSelectionCase, SelectTimesByValuesAndRanges)
 TEST_F(TimeSelectionCase, SelectTimesWithRoundOffInTheValue)
 {
     const std::vector<TimeDir> times = listTimes(dir_.string());
-    // 0.1 written as 0.30000000000000004 / 3 style round-off still matches.
+    // A value one ulp off the directory's (round-off in the request) still matches.
     EXPECT_EQ(names(selectTimes(times, "0.10000000000000002")), (std::vector<std::string>{"0.1"}));
 }
 

@@ -85,9 +85,13 @@ const Entry* Dictionary::findEntry(const std::string& key) const
 
 const Entry* Dictionary::findScoped(const std::string& scopedKey) const
 {
-    if (const Entry* e = findEntry(scopedKey))
+    // A keyword spelt with its dots wins ("a.b 1;"), but a pattern only when
+    // no part of the name is a sub-dictionary: "inlet.*" matches "inlet1.u"
+    // whole, which means u in the dictionary that "inlet.*" gives for inlet1.
+    const Entry* whole = findEntry(scopedKey);
+    if (whole && (!whole->isPattern() || whole->keyword() == scopedKey))
     {
-        return e;
+        return whole;
     }
     // Split at the first dot that names a sub-dictionary.
     for (std::size_t dot = scopedKey.find('.'); dot != std::string::npos; dot = scopedKey.find('.', dot + 1))
@@ -95,13 +99,14 @@ const Entry* Dictionary::findScoped(const std::string& scopedKey) const
         const Entry* head = findEntry(scopedKey.substr(0, dot));
         if (head && head->isDict())
         {
+            whole = nullptr;
             if (const Entry* e = head->dict().findScoped(scopedKey.substr(dot + 1)))
             {
                 return e;
             }
         }
     }
-    return nullptr;
+    return whole;
 }
 
 static std::string closestKeys(const std::vector<std::string>& keys)

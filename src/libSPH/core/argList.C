@@ -3,6 +3,7 @@
 #include "fileOps.H"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <iomanip>
@@ -126,7 +127,7 @@ double ArgList::optionScalar(const std::string& name) const
     const std::string& v = option(name);
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0')
+    if (v.empty() || *end != '\0' || !std::isfinite(d))
     {
         throw FatalError("Option -" + name + " expects a number, got '" + v + "'");
     }
@@ -216,6 +217,13 @@ int runApplication(ArgList& args, int argc, char** argv, const std::function<int
     {
         std::cout.flush();
         printFatal(std::cerr, e);
+        return 1;
+    }
+    catch (...)
+    {
+        // Not a std::exception (throw 42): still an error, never std::terminate.
+        std::cout.flush();
+        printFatal(std::cerr, std::runtime_error("Unknown exception (not derived from std::exception)"));
         return 1;
     }
 }

@@ -14,7 +14,10 @@ namespace sph
 
 bool isTimeName(const std::string& name, double& value)
 {
-    if (name.empty() || !(std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-' || name[0] == '.'))
+    // Decimal numbers only: no leading '.' (a hidden directory such as ".5")
+    // and no hexadecimal ("0x10", which strtod would read as 16).
+    if (name.empty() || !(std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-')
+        || name.find_first_of("xX") != std::string::npos)
     {
         return false;
     }
@@ -40,11 +43,19 @@ std::vector<TimeDir> listTimes(const std::string& caseDir)
     return times;
 }
 
-static double parseValue(const std::string& s, const std::string& spec)
+static std::string trim(const std::string& s)
 {
+    const auto first = s.find_first_not_of(" \t");
+    return first == std::string::npos ? "" : s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+static double parseValue(const std::string& text, const std::string& spec)
+{
+    // Blanks around a value are allowed ("0.1, 12"), not inside it ("1 2").
+    const std::string s = trim(text);
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || !end || *end != '\0')
+    if (s.empty() || !end || *end != '\0' || std::isnan(v))
     {
         throw std::invalid_argument("'" + s + "' in time selection '" + spec + "' is not a number");
     }
@@ -62,7 +73,7 @@ std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::s
     std::stringstream ss(spec);
     for (std::string item; std::getline(ss, item, ',');)
     {
-        item.erase(std::remove(item.begin(), item.end(), ' '), item.end());
+        item = trim(item);
         if (item.empty())
         {
             continue;
@@ -75,14 +86,19 @@ std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::s
         }
         else
         {
-            const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
+            const std::string a = trim(item.substr(0, colon)), b = trim(item.substr(colon + 1));
             ranges.push_back({a.empty() ? -HUGE_VAL : parseValue(a, spec), b.empty() ? HUGE_VAL : parseValue(b, spec)});
         }
+    }
+    if (ranges.empty())
+    {
+        throw std::invalid_argument("time selection '" + spec + "' has no values or ranges");
     }
     std::vector<TimeDir> out;
     for (const TimeDir& t : times)
     {
-        const double tol = 1e-9 * std::max(1.0, std::abs(t.value));
+        // Relative only: with an absolute floor, "0" would also select 1e-10.
+        const double tol = 1e-9 * std::abs(t.value);
         for (const Range& r : ranges)
         {
             if (t.value >= r.lo - tol && t.value <= r.hi + tol)

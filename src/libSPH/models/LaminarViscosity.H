@@ -1,0 +1,40 @@
+#pragma once
+// Laminar viscosity (paper eq. 10) for two fluids:
+//   dv_i/dt += sum_j m_j 2 mubar_ij / (rho_i rho_j) (r_ij . grad_i W_ij) / (r_ij^2 + eta^2) v_ij
+// For one fluid, mubar = rho nu and rho_i ~ rho_j, this is eq. 10's
+// 4 nu0 / (rho_i + rho_j). Between phases mubar is a mean of the dynamic
+// viscosities: the harmonic mean 2 mu_i mu_j / (mu_i + mu_j) keeps the shear
+// stress continuous across the interface (doc/sphSchemes.md, the Couette case).
+#include "Vector.H"
+
+namespace sph
+{
+
+enum class ViscosityMean
+{
+    harmonic,
+    arithmetic
+};
+
+template<ViscosityMean Mean>
+SPH_HD inline double interfaceViscosity(double mui, double muj)
+{
+    if constexpr (Mean == ViscosityMean::harmonic)
+    {
+        const double s = mui + muj;
+        return s > 0 ? 2 * mui * muj / s : 0;
+    }
+    else
+    {
+        return 0.5 * (mui + muj);
+    }
+}
+
+SPH_HD inline Vector laminarViscosityTerm(double mj, double mubar, double rhoi, double rhoj, double h,
+                                          const Vector& rij, double r2, const Vector& gradW,
+                                          const Vector& vij)
+{
+    return (mj * 2 * mubar / (rhoi * rhoj) * dot(rij, gradW) / (r2 + 0.01 * h * h)) * vij;
+}
+
+} // namespace sph
