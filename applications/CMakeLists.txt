@@ -1,3 +1,5 @@
+add_subdirectory(solvers/sphFoam)
+add_subdirectory(utilities/postProcessing/sphSample)
 if(SPH_BUILD_UTILITIES)
     add_subdirectory(utilities/preProcessing/sphParticles)
     add_subdirectory(utilities/postProcessing/sphToVTK)

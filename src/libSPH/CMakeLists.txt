@@ -6,7 +6,8 @@ file(GLOB SPH_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/models/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/neighbours/*.C
-    ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.C)
+    ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects/*.C)
 
 add_library(SPH SHARED ${SPH_SOURCES})
 target_include_directories(SPH PUBLIC
@@ -16,7 +17,8 @@ target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels
     ${CMAKE_CURRENT_SOURCE_DIR}/models
     ${CMAKE_CURRENT_SOURCE_DIR}/neighbours
-    ${CMAKE_CURRENT_SOURCE_DIR}/solver)
+    ${CMAKE_CURRENT_SOURCE_DIR}/solver
+    ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects)
 target_link_libraries(SPH PUBLIC OpenMP::OpenMP_CXX)
 target_compile_definitions(SPH PUBLIC SPH_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(core/argList.C PROPERTIES COMPILE_DEFINITIONS SPH_GIT_COMMIT="${SPH_GIT_COMMIT}")

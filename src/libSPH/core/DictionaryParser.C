@@ -440,8 +440,13 @@ std::string DictionaryParser::expandInString(const Token& t, const std::string& 
         }
         else
         {
+            // ':' only opens a name ("$:a.b"), so "c ? $a:$b" reads $a and $b.
+            if (j < s.size() && s[j] == ':')
+            {
+                name += s[j++];
+            }
             while (j < s.size()
-                   && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == '.' || s[j] == ':'))
+                   && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == '.'))
             {
                 name += s[j++];
             }

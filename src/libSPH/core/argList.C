@@ -177,7 +177,7 @@ void ArgList::printBanner(std::ostream& os) const
     os << "/*---------------------------------------------------------------------------*\\\n"
        << "|  sphFoam: multiphase SPH toolkit, OpenFOAM style                            |\n"
        << "|  Version: " << std::left << std::setw(10) << projectVersion() << " Build: "
-       << std::setw(50) << buildCommit() << "|\n"
+       << std::setw(49) << buildCommit() << "|\n"
        << "\\*---------------------------------------------------------------------------*/\n"
        << "Exec   : " << commandLine_ << '\n'
        << "Date   : " << std::put_time(&tm, "%b %d %Y") << '\n'

@@ -58,6 +58,37 @@ void ParticleFields::append(const Vector& x, const Vector& u, double rho_, doubl
     }
 }
 
+template<class T>
+static void permuteOne(std::vector<T>& v, const std::vector<int>& order)
+{
+    std::vector<T> out(v.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        out[k] = v[static_cast<std::size_t>(order[k])];
+    }
+    v.swap(out);
+}
+
+void ParticleFields::permute(const std::vector<int>& order)
+{
+    permuteOne(position, order);
+    permuteOne(U, order);
+    permuteOne(rho, order);
+    permuteOne(p, order);
+    permuteOne(mass, order);
+    permuteOne(h, order);
+    permuteOne(phase, order);
+    permuteOne(kind, order);
+    for (auto& f : extraScalars)
+    {
+        permuteOne(f.second, order);
+    }
+    for (auto& f : extraVectors)
+    {
+        permuteOne(f.second, order);
+    }
+}
+
 void ParticleFields::checkSizes() const
 {
     const std::size_t n = size();

@@ -35,6 +35,9 @@ struct ParticleFields
     void append(const Vector& x, const Vector& u, double rho_, double p_, double m, double h_, int ph,
                 int k);
 
+    // Reorders every field: particle k of the result is particle order[k].
+    void permute(const std::vector<int>& order);
+
     // Throws FatalError naming the field whose length differs.
     void checkSizes() const;
 

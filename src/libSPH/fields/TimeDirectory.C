@@ -127,6 +127,12 @@ ParticleFields readTimeDirectory(const std::string& caseDir, const std::string& 
     std::sort(others.begin(), others.end());
     for (const auto& path : others)
     {
+        // Files that are not field files (a README, a note) are not ours to read.
+        const std::string start = readFile(path.string()).substr(0, 4096);
+        if (start.find("FoamFile") == std::string::npos)
+        {
+            continue;
+        }
         const Dictionary header = readFieldHeader(path.string());
         const std::string cls = header.getOrDefault<std::string>("class", "");
         if (cls == "scalarField")

@@ -10,4 +10,14 @@ SPH_HD inline double continuityTerm(double mj, const Vector& vij, const Vector& 
     return mj * dot(vij, gradW);
 }
 
+// The volume form that goes with the multiphase momentum equation (eq. 12,
+// Colagrossi and Landrini 2003): d rho_i/dt = rho_i sum_j m_j/rho_j v_ij . grad_i W_ij.
+// Eq. 7 lets the heavier phase's masses compress the lighter one at an
+// interface; the stratified-tank test (tests/solver) shows eq. 12 with eq. 7
+// going unstable and with this form staying still.
+SPH_HD inline double continuityTermVolume(double rhoi, double mj, double rhoj, const Vector& vij, const Vector& gradW)
+{
+    return rhoi * mj / rhoj * dot(vij, gradW);
+}
+
 } // namespace sph

@@ -46,6 +46,7 @@ PhaseProperties::PhaseProperties(const Dictionary& dict) : dict_(dict)
                 d.fatal("nu", "nu of phase '" + n + "' must not be negative");
             }
         }
+        p.alpha = d.getCheckOrDefault<double>("alpha", -1, [](const double& a) { return a >= 0; }, "zero or positive");
         phases_.push_back(p);
     }
 }

@@ -21,6 +21,7 @@ struct Phase
     double gamma = 7;
     double c0 = 0;      // 0 = not given
     double nu = 0;      // kinematic viscosity, 0 = not given
+    double alpha = -1;  // artificial viscosity of this phase, -1 = not given
 };
 
 class PhaseProperties

@@ -54,6 +54,7 @@ int main(int argc, char** argv)
         std::cout << '\n';
         generator.printSummary(std::cout, fields);
         reportUnusedKeys(std::cout, dict);
+        reportUnusedKeys(std::cout, phases.dict());
 
         if (args.dryRun())
         {

@@ -1,0 +1,31 @@
+// sphFoam: weakly-compressible multiphase SPH solver (Alvarado-Rodriguez et al.).
+// The time loop; reading the case, the step and the writing are library
+// functions (src/libSPH/solver/SolverCase.H).
+#include "SolverCase.H"
+#include "argList.H"
+
+#include <iostream>
+
+using namespace sph;
+
+int main(int argc, char** argv)
+{
+    ArgList args("sphFoam", "Solve the case: weakly-compressible SPH, one or more fluid phases.");
+    return runApplication(args, argc, argv, [](ArgList& args) {
+        args.printBanner(std::cout);
+        SolverCase run(args, std::cout);
+        run.printSummary(std::cout);
+        if (args.dryRun())
+        {
+            std::cout << "Dry run: nothing written.\n\nEnd\n";
+            return 0;
+        }
+        std::cout << "Starting time loop\n\n";
+        while (run.running())
+        {
+            run.advance();
+        }
+        run.finish();
+        return 0;
+    });
+}

@@ -1,0 +1,61 @@
+#pragma once
+// Work done during a run beside the time loop (sampling, monitors), set up
+// from the controlDict's "functions" dictionary as in OpenFOAM:
+//
+//   functions { profile { type sets; writeControl writeTime; ... } }
+//
+// An unknown type lists the valid ones.
+#include "CellList.H"
+#include "Dictionary.H"
+#include "ParticleFields.H"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+// What a function object sees of the run at the end of a step.
+struct RunState
+{
+    const ParticleFields& fields;
+    double time;
+    long index;
+    std::string timeName;
+    bool writeTime;           // the fields are written at this step
+    std::string caseDir;
+    int dimensions;
+    // Kernel of the run, for interpolation: W(r, h) and its support in units of h.
+    std::function<double(double r, double h)> kernelW;
+    double kernelSupport;
+    // Periodic directions of the case and their period (constant/domain):
+    // sampling near one end of a periodic direction sees the other end.
+    PeriodicBox periodic;
+};
+
+class FunctionObject
+{
+public:
+    explicit FunctionObject(std::string name) : name_(std::move(name)) {}
+    virtual ~FunctionObject() = default;
+
+    const std::string& name() const { return name_; }
+
+    // Called after every step (and once for the start time).
+    virtual void execute(const RunState& state) = 0;
+
+private:
+    std::string name_;
+};
+
+// Builds the function objects of controlDict.functions (none when absent).
+// Every entry of "functions" must be a dictionary with a known "type"; an
+// entry with "enabled false;" is skipped. Errors are FatalIOErrors at the
+// offending keyword.
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary& controlDict);
+
+const std::vector<std::string>& functionObjectTypes();
+
+} // namespace sph

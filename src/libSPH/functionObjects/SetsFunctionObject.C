@@ -1,0 +1,64 @@
+#include "SetsFunctionObject.H"
+
+#include <algorithm>
+
+namespace sph
+{
+
+const std::vector<std::string>& SetsFunctionObject::writeControlNames()
+{
+    // In the order of the WriteControl enumeration.
+    static const std::vector<std::string> n{"timeStep", "writeTime"};
+    return n;
+}
+
+SetsFunctionObject::SetsFunctionObject(const std::string& name, const Dictionary& dict)
+    : FunctionObject(name), sampler_(dict)
+{
+    if (dict.found("libs"))
+    {
+        dict.lookupEntry("libs");  // OpenFOAM loads libsampling; everything is built in here
+    }
+    // OpenFOAM's default: every time step.
+    const std::string wc = dict.getChoiceOrDefault("writeControl", writeControlNames(), "timeStep");
+    control_ = static_cast<WriteControl>(std::find(writeControlNames().begin(), writeControlNames().end(), wc)
+                                         - writeControlNames().begin());
+    interval_ = dict.getCheckOrDefault<int>("writeInterval", 1, [](const int& n) { return n >= 1; }, "at least 1");
+}
+
+std::string SetsFunctionObject::outputDir(const RunState& state) const
+{
+    return state.caseDir + "/postProcessing/" + name() + "/" + state.timeName;
+}
+
+void SetsFunctionObject::execute(const RunState& state)
+{
+    if (!checked_)
+    {
+        sampler_.checkFields(state.fields);
+        checked_ = true;
+    }
+    if (state.index == lastIndex_)
+    {
+        return;
+    }
+    bool due = false;
+    if (control_ == WriteControl::timeStep)
+    {
+        due = state.index % interval_ == 0;
+    }
+    else if (state.writeTime)
+    {
+        // Every interval-th write time, the first one included.
+        due = writeTimesSeen_ % interval_ == 0;
+        ++writeTimesSeen_;
+    }
+    if (!due)
+    {
+        return;
+    }
+    lastIndex_ = state.index;
+    sampler_.write(sampler_.sample(state), outputDir(state));
+}
+
+} // namespace sph

@@ -1,0 +1,35 @@
+#include "InteractionFeatures.H"
+
+namespace sph
+{
+
+const char* kernelName(KernelChoice k) { return k == KernelChoice::wendlandC2 ? "wendlandC2" : "cubicSpline"; }
+
+const char* viscosityName(ViscosityChoice v)
+{
+    switch (v)
+    {
+        case ViscosityChoice::artificial: return "artificial";
+        case ViscosityChoice::laminarHarmonic: return "laminar (harmonic interface mean)";
+        case ViscosityChoice::laminarArithmetic: return "laminar (arithmetic interface mean)";
+    }
+    return "?";
+}
+
+const char* momentumName(MomentumChoice m) { return m == MomentumChoice::standard ? "standard" : "multiphase"; }
+
+const char* diffusionName(DiffusionChoice d)
+{
+    return d == DiffusionChoice::none ? "none" : (d == DiffusionChoice::molteni ? "molteni" : "fourtakas");
+}
+
+const char* boundaryName(BoundaryChoice b) { return b == BoundaryChoice::dynamic ? "dynamic" : "noSlip"; }
+
+std::string FeatureKey::name() const
+{
+    return std::to_string(dim) + "D kernel:" + kernelName(kernel) + " viscosity:" + viscosityName(viscosity)
+        + " momentum:" + momentumName(momentum) + " densityDiffusion:" + diffusionName(diffusion)
+        + " boundary:" + boundaryName(boundary);
+}
+
+} // namespace sph

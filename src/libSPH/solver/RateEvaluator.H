@@ -1,0 +1,42 @@
+#pragma once
+// Computes the time derivatives of the particles for one combination of
+// enabled terms. The combination is chosen once at start-up (makeRateEvaluator)
+// and the loops inside are compiled for it.
+#include "CellList.H"
+#include "InteractionFeatures.H"
+#include "ParticleRates.H"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+class RateEvaluator
+{
+public:
+    virtual ~RateEvaluator() = default;
+
+    virtual FeatureKey key() const = 0;
+
+    // Kernel support in units of h.
+    virtual double support() const = 0;
+    virtual double W(double r, double h) const = 0;
+
+    // No-slip walls: pressure, density and viscous velocity from the fluid.
+    virtual void wallState(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
+                           const PhaseTable& phases, const RateCoefficients& k, WallOutputs& out) const = 0;
+
+    // dv/dt (without body forces) and drho/dt of every particle.
+    virtual void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
+                       const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const = 0;
+};
+
+// The evaluator compiled for this combination; a FatalError lists the
+// supported ones when it is not among them.
+std::unique_ptr<RateEvaluator> makeRateEvaluator(const FeatureKey& key);
+
+std::vector<FeatureKey> supportedFeatureKeys();
+
+} // namespace sph

@@ -1,0 +1,53 @@
+#pragma once
+// The one list of supported term combinations. Each (dimension, kernel)
+// pair is instantiated in its own translation unit (rateEvaluators*.C) so
+// that builds stay parallel; makeRateEvaluator() picks from them.
+#include "RateEvaluatorImpl.H"
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace sph
+{
+
+using EvaluatorFactory = std::unique_ptr<RateEvaluator> (*)();
+
+struct EvaluatorEntry
+{
+    FeatureKey key;
+    EvaluatorFactory make;
+};
+
+template<class F>
+std::unique_ptr<RateEvaluator> makeEvaluatorFor()
+{
+    return std::make_unique<RateEvaluatorImpl<F>>();
+}
+
+// One combination per index: viscosity (3) x momentum (2) x diffusion (3) x boundary (2).
+template<int Dim, KernelChoice K, std::size_t I>
+void addEvaluator(std::vector<EvaluatorEntry>& list)
+{
+    constexpr auto v = static_cast<ViscosityChoice>(I / 12);
+    constexpr auto m = static_cast<MomentumChoice>((I / 6) % 2);
+    constexpr auto d = static_cast<DiffusionChoice>((I / 2) % 3);
+    constexpr auto b = static_cast<BoundaryChoice>(I % 2);
+    using F = Features<Dim, K, v, m, d, b>;
+    list.push_back({featureKeyOf<F>(), &makeEvaluatorFor<F>});
+}
+
+template<int Dim, KernelChoice K, std::size_t... I>
+void addEvaluators(std::vector<EvaluatorEntry>& list, std::index_sequence<I...>)
+{
+    (addEvaluator<Dim, K, I>(list), ...);
+}
+
+inline constexpr std::size_t nCombinationsPerKernel = 36;
+
+void addEvaluators2DWendland(std::vector<EvaluatorEntry>& list);
+void addEvaluators2DCubic(std::vector<EvaluatorEntry>& list);
+void addEvaluators3DWendland(std::vector<EvaluatorEntry>& list);
+void addEvaluators3DCubic(std::vector<EvaluatorEntry>& list);
+
+} // namespace sph

@@ -1,0 +1,81 @@
+#pragma once
+// The particles and what moves them: equation of state, wall model, particle
+// interactions (through the RateEvaluator compiled for the case), body
+// forces, the time-step limits and the time schemes (symplectic, Verlet).
+#include "CellList.H"
+#include "ParticleFields.H"
+#include "RateEvaluator.H"
+#include "SolverSettings.H"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+
+struct TimeStepLimits
+{
+    double maxCo = 0.2;
+    double maxDeltaT = 1e300;
+    bool adjust = true;
+    double fixedDeltaT = 0;  // when !adjust
+};
+
+struct StepReport
+{
+    double deltaT = 0;
+    std::string limitedBy;  // "acoustic", "force", "viscous", "maxDeltaT", "write time", "fixed"
+};
+
+class SPHSystem
+{
+public:
+    SPHSystem(ParticleFields fields, const SolverSettings& settings);
+
+    // Advances one step of the time scheme. adjustForWrite may shorten the
+    // step so that it lands on a write time. Throws FatalError (the state
+    // stays at the start of the step) on a NaN or a particle escaping.
+    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjustForWrite);
+
+    const ParticleFields& fields() const { return f_; }
+    // The fields as written: p from the equation of state, Verlet's previous level.
+    ParticleFields fieldsForWrite() const;
+
+    const RateEvaluator& evaluator() const { return *evaluator_; }
+    const SolverSettings& settings() const { return settings_; }
+    std::size_t size() const { return f_.size(); }
+
+    // The kernel support radius at the largest h.
+    double searchRadius() const;
+
+    // Smallest time step the limits allow now (for the log before a run).
+    double stableDeltaT(const TimeStepLimits& limits, std::string* limitedBy = nullptr);
+
+private:
+    void evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho);
+    double deltaT(const TimeStepLimits& limits, std::string& limitedBy) const;
+    void reorderByCell();
+    void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
+    StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+    StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+
+    SolverSettings settings_;
+    ParticleFields f_;
+    std::unique_ptr<RateEvaluator> evaluator_;
+    CellList cells_;
+    double hMax_ = 0;
+    double nuMax_ = 0;
+    Vector allowedMin_, allowedMax_;  // escape box in non-periodic directions
+
+    // scratch for an evaluation
+    std::vector<double> p_, c_;
+    std::vector<Vector> uViscous_, ace_;
+    std::vector<double> arho_, sigma_;
+    // scratch for the schemes
+    std::vector<Vector> xHalf_, uHalf_, xNew_, uNew_;
+    std::vector<double> rhoHalf_, rhoNew_;
+};
+
+} // namespace sph

@@ -1,0 +1,191 @@
+#include "SolverSettings.H"
+#include "TaitEquationOfState.H"
+#include "error.H"
+#include "fileOps.H"
+#include "reportUnusedKeys.H"
+
+#include <algorithm>
+#include <iostream>
+
+namespace sph
+{
+
+const std::vector<std::string>& kernelNames()
+{
+    static const std::vector<std::string> n{"wendlandC2", "cubicSpline"};
+    return n;
+}
+
+const std::vector<std::string>& timeSchemeNames()
+{
+    static const std::vector<std::string> n{"symplectic", "verlet"};
+    return n;
+}
+
+Vector readUniformVector(const std::string& path, const DimensionSet& dims)
+{
+    const Dictionary d = Dictionary::read(path);
+    if (d.found("dimensions"))
+    {
+        const DimensionSet given = d.get<DimensionSet>("dimensions");
+        if (given != dims)
+        {
+            d.fatal("dimensions", "Dimensions " + given.str() + " in " + path + " are not those of an acceleration "
+                                      + dims.str());
+        }
+    }
+    return d.get<Vector>("value");
+}
+
+template<class E>
+static E choose(const Dictionary& d, const std::string& key, const std::vector<std::string>& names,
+                const std::string& deflt)
+{
+    const std::string w = d.getChoiceOrDefault(key, names, deflt);
+    return static_cast<E>(std::find(names.begin(), names.end(), w) - names.begin());
+}
+
+SolverSettings SolverSettings::read(const std::string& caseDir, const PhaseProperties& phaseProperties)
+{
+    SolverSettings s;
+    const Dictionary schemes = Dictionary::read(caseDir + "/system/sphSchemes");
+    s.features.kernel = choose<KernelChoice>(schemes, "kernel", kernelNames(), "wendlandC2");
+    s.timeScheme = choose<TimeScheme>(schemes, "timeScheme", timeSchemeNames(), "symplectic");
+    s.verletCorrectorInterval = schemes.getCheckOrDefault<int>(
+        "verletCorrectorInterval", 40, [](const int& n) { return n > 0; }, "a positive number of steps");
+    s.features.momentum = choose<MomentumChoice>(schemes, "momentum", {"standard", "multiphase"}, "standard");
+
+    const Dictionary& visc = schemes.subDict("viscosity");
+    const std::string vtype = visc.getChoice("type", {"artificial", "laminar"});
+    if (vtype == "artificial")
+    {
+        s.features.viscosity = ViscosityChoice::artificial;
+        s.artificialAlpha = visc.getCheck<double>("alpha", [](const double& a) { return a >= 0; }, "zero or positive");
+    }
+    else
+    {
+        const std::string mean = visc.getChoiceOrDefault("interfaceMean", {"harmonic", "arithmetic"}, "harmonic");
+        s.features.viscosity = mean == "harmonic" ? ViscosityChoice::laminarHarmonic : ViscosityChoice::laminarArithmetic;
+    }
+
+    if (const Dictionary* dd = schemes.findDict("densityDiffusion"))
+    {
+        s.features.diffusion = choose<DiffusionChoice>(*dd, "type", {"none", "molteni", "fourtakas"}, "none");
+        if (s.features.diffusion != DiffusionChoice::none)
+        {
+            s.densityDiffusionDelta =
+                dd->getCheck<double>("delta", [](const double& v) { return v >= 0 && v <= 1; }, "between 0 and 1");
+        }
+    }
+    const Dictionary& bnd = schemes.subDict("boundary");
+    s.features.boundary = choose<BoundaryChoice>(bnd, "type", {"dynamic", "noSlip"}, "dynamic");
+    reportUnusedKeys(std::cout, schemes);
+    reportUnusedKeys(std::cout, phaseProperties.dict());
+
+    // constant/domain, written by sphParticles
+    const std::string domainPath = caseDir + "/constant/domain";
+    if (!isFile(domainPath))
+    {
+        throw FatalError("Cannot find " + domainPath + ": generate the particles with sphParticles first");
+    }
+    const Dictionary domain = Dictionary::read(domainPath);
+    s.dimensions = domain.getCheck<int>("dimensions", [](const int& d) { return d == 2 || d == 3; }, "2 or 3");
+    s.features.dim = s.dimensions;
+    s.dp = domain.get<double>("dp");
+    s.h0 = domain.get<double>("h0");
+    s.domainMin = domain.get<Vector>("min");
+    s.domainMax = domain.get<Vector>("max");
+    s.periodic.min = s.domainMin;
+    s.periodic.max = s.domainMax;
+    for (const auto& axis : domain.getOrDefault<std::vector<std::string>>("periodic", {}))
+    {
+        const int a = axis == "x" ? 0 : (axis == "y" ? 1 : (axis == "z" ? 2 : -1));
+        if (a < 0)
+        {
+            domain.fatal("periodic", "Unknown periodic direction '" + axis + "'");
+        }
+        s.periodic.periodic[static_cast<std::size_t>(a)] = true;
+    }
+
+    s.g = readUniformVector(caseDir + "/constant/g", dimensions::acceleration);
+    const std::string bodyForcePath = caseDir + "/constant/bodyForce";
+    if (isFile(bodyForcePath))
+    {
+        s.bodyForce = readUniformVector(bodyForcePath, dimensions::acceleration);
+    }
+
+    // Phases: Tait B from each phase's c0; viscosity as rho0 nu.
+    if (phaseProperties.size() > static_cast<std::size_t>(PhaseTable::maxPhases))
+    {
+        phaseProperties.dict().fatal("phases", "At most " + std::to_string(PhaseTable::maxPhases) + " phases are supported");
+    }
+    s.phases.n = static_cast<int>(phaseProperties.size());
+    for (std::size_t i = 0; i < phaseProperties.size(); ++i)
+    {
+        const Phase& p = phaseProperties[i];
+        const Dictionary& pd = phaseProperties.dict().subDict(p.name);
+        if (p.c0 <= 0)
+        {
+            pd.lookupEntry("c0");  // "keyword c0 is undefined" with file and line
+        }
+        PhaseConstants& c = s.phases.phase[i];
+        c.rho0 = p.rho0;
+        c.gamma = p.gamma;
+        c.c0 = p.c0;
+        c.B = TaitEquationOfState::bFromSoundSpeed(p.c0, p.rho0, p.gamma);
+        if (s.features.viscosity != ViscosityChoice::artificial)
+        {
+            if (!pd.found("nu"))
+            {
+                pd.lookupEntry("nu");
+            }
+            c.mu = p.rho0 * p.nu;
+        }
+        c.alpha = p.alpha >= 0 ? p.alpha : s.artificialAlpha;
+        s.phaseNames.push_back(p.name);
+    }
+    return s;
+}
+
+void SolverSettings::print(std::ostream& os) const
+{
+    os << "Schemes:\n"
+       << "    kernel            " << kernelName(features.kernel) << '\n'
+       << "    timeScheme        " << timeSchemeNames()[static_cast<std::size_t>(timeScheme)] << '\n'
+       << "    momentum          " << momentumName(features.momentum) << (features.momentum == MomentumChoice::standard ? " (eq. 8)" : " (eq. 12)") << '\n'
+       << "    viscosity         " << viscosityName(features.viscosity);
+    if (features.viscosity == ViscosityChoice::artificial)
+    {
+        os << ", alpha " << artificialAlpha;
+    }
+    os << '\n'
+       << "    densityDiffusion  " << diffusionName(features.diffusion);
+    if (features.diffusion != DiffusionChoice::none)
+    {
+        os << ", delta " << densityDiffusionDelta;
+    }
+    os << '\n'
+       << "    boundary          " << boundaryName(features.boundary) << '\n'
+       << "Domain: " << dimensions << "-D, dp " << dp << ", h0 " << h0 << ", periodic in";
+    const char* axes = "xyz";
+    bool any = false;
+    for (int a = 0; a < 3; ++a)
+    {
+        if (periodic.periodic[static_cast<std::size_t>(a)])
+        {
+            os << ' ' << axes[a];
+            any = true;
+        }
+    }
+    os << (any ? "" : " none") << '\n'
+       << "g " << "(" << g.x << " " << g.y << " " << g.z << "), body force (" << bodyForce.x << " " << bodyForce.y << " "
+       << bodyForce.z << ")\nPhases:\n";
+    for (int i = 0; i < phases.n; ++i)
+    {
+        const PhaseConstants& c = phases[i];
+        os << "    " << phaseNames[static_cast<std::size_t>(i)] << ": rho0 " << c.rho0 << ", c0 " << c.c0 << ", gamma "
+           << c.gamma << ", B " << c.B << ", mu " << c.mu << ", alpha " << c.alpha << '\n';
+    }
+}
+
+} // namespace sph

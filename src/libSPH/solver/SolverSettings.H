@@ -1,0 +1,51 @@
+#pragma once
+// Everything the solver reads besides the particles: system/sphSchemes
+// (numerics, selected by keyword), constant/phaseProperties, constant/g,
+// the optional constant/bodyForce and constant/domain (from sphParticles).
+#include "CellList.H"
+#include "Dictionary.H"
+#include "InteractionFeatures.H"
+#include "PhaseProperties.H"
+#include "PhaseTable.H"
+
+#include <ostream>
+#include <string>
+
+namespace sph
+{
+
+enum class TimeScheme { symplectic, verlet };
+
+struct SolverSettings
+{
+    FeatureKey features;
+    TimeScheme timeScheme = TimeScheme::symplectic;
+    int verletCorrectorInterval = 40;
+    double densityDiffusionDelta = 0;
+    double artificialAlpha = 0;
+
+    Vector g;
+    Vector bodyForce;
+
+    // constant/domain
+    int dimensions = 2;
+    double dp = 0;
+    double h0 = 0;
+    PeriodicBox periodic;
+    Vector domainMin, domainMax;
+
+    PhaseTable phases;
+    std::vector<std::string> phaseNames;
+
+    static SolverSettings read(const std::string& caseDir, const PhaseProperties& phaseProperties);
+
+    void print(std::ostream& os) const;
+};
+
+const std::vector<std::string>& kernelNames();
+const std::vector<std::string>& timeSchemeNames();
+
+// A file of constant/ holding "dimensions [...]; value (x y z);" (g, bodyForce).
+Vector readUniformVector(const std::string& path, const DimensionSet& dims);
+
+} // namespace sph
