@@ -310,7 +310,8 @@ TEST(LineSampler, RawFilesReadBackExactly)
             }
             else
             {
-                EXPECT_EQ(scalars[k][0], mag(x - sets[r.set].start()));
+                EXPECT_EQ(scalars[k][0], sets[r.set].distance(r.points[k]));
+                EXPECT_NEAR(scalars[k][0], mag(x - sets[r.set].start()), 1e-15);
             }
             EXPECT_EQ(vectors[k][0], scalars[k][0]);
             for (std::size_t q = 0; q < 3; ++q)

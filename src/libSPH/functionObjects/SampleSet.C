@@ -33,10 +33,18 @@ SampleSet::SampleSet(std::string name, const Dictionary& dict) : name_(std::move
     points_.push_back(start_);
     for (int i = 1; i < n; ++i)
     {
-        // Fraction first, so that the points are symmetric about the middle
-        // and the last one is end itself rather than start plus n-1 rounded steps.
-        const double t = static_cast<double>(i) / (n - 1);
-        points_.push_back(i == n - 1 ? end_ : start_ + t * (end_ - start_));
+        // (start (n-1-i) + end i)/(n-1): one rounding after products that are
+        // mostly exact, so a line from 0 to 1 in 10 steps gives 0.3, not
+        // 0.30000000000000004, in the files; the last point is end itself.
+        const double wa = n - 1 - i, wb = i, d = n - 1;
+        points_.push_back(i == n - 1 ? end_ : (wa * start_ + wb * end_) / d);
+    }
+    // Along the line, i |end - start|/(n-1): what |x_i - start| is without
+    // the round-off of the points' coordinates.
+    const double length = mag(end_ - start_);
+    for (int i = 0; i < n; ++i)
+    {
+        distance_.push_back(i == n - 1 ? length : (i * length) / std::max(1, n - 1));
     }
 }
 
@@ -118,7 +126,7 @@ void SampleSet::appendCoordinate(std::string& line, std::size_t i) const
         line += ' ';
         appendScalar(line, p.z);
         break;
-    case Axis::distance: appendScalar(line, mag(p - start_)); break;
+    case Axis::distance: appendScalar(line, distance_[i]); break;
     }
 }
 

@@ -40,6 +40,8 @@ public:
     const Vector& start() const { return start_; }
     const Vector& end() const { return end_; }
     const std::vector<Vector>& points() const { return points_; }
+    // Distance of point i from start along the line (the distance column).
+    double distance(std::size_t i) const { return distance_[i]; }
 
     // Appends the coordinate column(s) of point i, as shortest exact text
     // separated by single spaces (no leading or trailing space).
@@ -50,6 +52,7 @@ private:
     Axis axis_ = Axis::distance;
     Vector start_, end_;
     std::vector<Vector> points_;
+    std::vector<double> distance_;
 };
 
 } // namespace sph

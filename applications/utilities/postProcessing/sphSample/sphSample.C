@@ -110,9 +110,14 @@ int main(int argc, char** argv)
         }
         std::cout << "Reading " << dictPath << '\n';
         const Dictionary dict = Dictionary::read(dictPath);
+        // The keywords of OpenFOAM's sampleDict that mean nothing here.
         if (dict.found("type"))
         {
             dict.getChoice("type", {"sets"});
+        }
+        if (dict.found("libs"))
+        {
+            dict.lookupEntry("libs");
         }
         LineSampler sampler(dict);
         const CaseGeometry geometry = readDomain(args);
