@@ -1,10 +1,10 @@
 # The applications run as a user runs them: exit status, messages, and
 # what is (not) left on disk.
-add_executable(testApplications testApplications.C)
+add_executable(testApplications testApplications.C testSolverApp.C)
 target_link_libraries(testApplications SPH GTest::gtest_main)
 set_target_properties(testApplications PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(testApplications PRIVATE
     SPH_BIN_DIR="${SPH_BIN_DIR}"
     SPH_TUTORIALS_DIR="${PROJECT_SOURCE_DIR}/tutorials")
-add_dependencies(testApplications sphParticles sphToVTK)
+add_dependencies(testApplications sphParticles sphToVTK sphFoam)
 gtest_discover_tests(testApplications)

@@ -236,5 +236,5 @@ TEST(SPHSystem, unsupportedCombinationListsTheSupportedOnes)
     {
         EXPECT_NE(e.message().find("2D kernel:wendlandC2"), std::string::npos);
     }
-    EXPECT_EQ(supportedFeatureKeys().size(), 144u);
+    EXPECT_EQ(supportedFeatureKeys().size(), 240u);
 }

@@ -30,6 +30,18 @@ SPH_HD inline double interfaceViscosity(double mui, double muj)
     }
 }
 
+// The pair's share of the kernel's second moment, sum_j V_j (r.grad W) r^2/(r^2 + eta^2):
+// -dim in the continuum, a few per cent less on a lattice at h ~ 1.3-1.4 dp
+// (and less again through eta). Dividing the viscous sum by it over -dim
+// makes the operator exact for quadratic velocity fields on a full lattice,
+// which removes the ~2 % excess speed of the two-layer channel flows
+// (doc/sphSchemes.md, laplacianCorrection). Only for particles with a full
+// support: at a free surface the sum is truncated.
+SPH_HD inline double laplacianMoment(double Vj, double h, const Vector& rij, double r2, const Vector& gradW)
+{
+    return Vj * dot(rij, gradW) * r2 / (r2 + 0.01 * h * h);
+}
+
 SPH_HD inline Vector laminarViscosityTerm(double mj, double mubar, double rhoi, double rhoj, double h,
                                           const Vector& rij, double r2, const Vector& gradW,
                                           const Vector& vij)

@@ -12,6 +12,8 @@ const char* viscosityName(ViscosityChoice v)
         case ViscosityChoice::artificial: return "artificial";
         case ViscosityChoice::laminarHarmonic: return "laminar (harmonic interface mean)";
         case ViscosityChoice::laminarArithmetic: return "laminar (arithmetic interface mean)";
+        case ViscosityChoice::laminarHarmonicCorrected: return "laminar (harmonic interface mean, Laplacian corrected)";
+        case ViscosityChoice::laminarArithmeticCorrected: return "laminar (arithmetic interface mean, Laplacian corrected)";
     }
     return "?";
 }

@@ -12,7 +12,9 @@ namespace sph
 {
 
 enum class KernelChoice { wendlandC2, cubicSpline };
-enum class ViscosityChoice { artificial, laminarHarmonic, laminarArithmetic };
+// laminar*Corrected: the viscous sum divided by the kernel's own second
+// moment, -dim / sum_j V_j r_ij . grad_i W_ij (see LaminarViscosity.H).
+enum class ViscosityChoice { artificial, laminarHarmonic, laminarArithmetic, laminarHarmonicCorrected, laminarArithmeticCorrected };
 enum class MomentumChoice { standard, multiphase };
 enum class DiffusionChoice { none, molteni, fourtakas };
 enum class BoundaryChoice { dynamic, noSlip };
@@ -35,7 +37,10 @@ struct Features
 
     static constexpr bool laminar = V_ != ViscosityChoice::artificial;
     static constexpr ViscosityMean mean =
-        V_ == ViscosityChoice::laminarArithmetic ? ViscosityMean::arithmetic : ViscosityMean::harmonic;
+        V_ == ViscosityChoice::laminarArithmetic || V_ == ViscosityChoice::laminarArithmeticCorrected
+            ? ViscosityMean::arithmetic : ViscosityMean::harmonic;
+    static constexpr bool laplacianCorrection =
+        V_ == ViscosityChoice::laminarHarmonicCorrected || V_ == ViscosityChoice::laminarArithmeticCorrected;
 };
 
 // Names as the dictionaries spell them (also used in the log).

@@ -100,8 +100,8 @@ public:
             const double rhoi = in.rho[i], pi = in.p[i], ci = in.c[i], hi = in.h[i];
             const int phi = in.phase[i];
             const PhaseConstants& phasei = phases[phi];
-            Vector acc;
-            double drho = 0, sigma = 0;
+            Vector acc, accViscous;
+            double drho = 0, sigma = 0, moment = 0;
 
             cells.forEachNeighbour(i, xi, x, radius, [&](int j, const Vector& rij, double r2) {
                 const double hij = 0.5 * (hi + in.h[j]);
@@ -161,10 +161,22 @@ public:
                     const double muj = jWall ? phasei.mu : phases[in.phase[j]].mu;
                     const double mubar = interfaceViscosity<F::mean>(phasei.mu, muj);
                     const Vector uj = jWall ? in.uViscous[j] : in.u[j];
-                    acc += laminarViscosityTerm(in.m[j], mubar, rhoi, in.rho[j], hij, rij, r2, gradW, ui - uj);
+                    accViscous += laminarViscosityTerm(in.m[j], mubar, rhoi, in.rho[j], hij, rij, r2, gradW, ui - uj);
+                    if constexpr (F::laplacianCorrection)
+                    {
+                        moment += laplacianMoment(in.m[j] / in.rho[j], hij, rij, r2, gradW);
+                    }
                 }
                 sigma = std::max(sigma, std::abs(hij * dot(vij, rij) / (r2 + 0.01 * hij * hij)));
             });
+            if constexpr (F::laplacianCorrection)
+            {
+                if (moment < 0)
+                {
+                    accViscous *= -F::dim / moment;
+                }
+            }
+            acc += accViscous;
             out.ace[i] = iWall ? Vector() : acc;
             out.arho[i] = drho;
             out.sigma[i] = sigma;

@@ -25,7 +25,7 @@ std::unique_ptr<RateEvaluator> makeEvaluatorFor()
     return std::make_unique<RateEvaluatorImpl<F>>();
 }
 
-// One combination per index: viscosity (3) x momentum (2) x diffusion (3) x boundary (2).
+// One combination per index: viscosity (5) x momentum (2) x diffusion (3) x boundary (2).
 template<int Dim, KernelChoice K, std::size_t I>
 void addEvaluator(std::vector<EvaluatorEntry>& list)
 {
@@ -43,7 +43,7 @@ void addEvaluators(std::vector<EvaluatorEntry>& list, std::index_sequence<I...>)
     (addEvaluator<Dim, K, I>(list), ...);
 }
 
-inline constexpr std::size_t nCombinationsPerKernel = 36;
+inline constexpr std::size_t nCombinationsPerKernel = 60;
 
 void addEvaluators2DWendland(std::vector<EvaluatorEntry>& list);
 void addEvaluators2DCubic(std::vector<EvaluatorEntry>& list);

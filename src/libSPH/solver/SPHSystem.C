@@ -281,11 +281,12 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
     StepReport report;
     double dt = deltaT(limits, report.limitedBy);
     const double adjusted = adjust(dt);
-    if (adjusted < dt)
+    if (adjusted < 0.99 * dt)
     {
-        dt = adjusted;
+        // Only a real shortening is named: spreading steps evenly trims each by far less.
         report.limitedBy = "write time";
     }
+    dt = std::min(dt, adjusted);
     report.deltaT = dt;
 
     // Predictor: half a step with the rates at n.
@@ -347,11 +348,12 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     StepReport report;
     double dt = deltaT(limits, report.limitedBy);
     const double adjusted = adjust(dt);
-    if (adjusted < dt)
+    if (adjusted < 0.99 * dt)
     {
-        dt = adjusted;
+        // Only a real shortening is named: spreading steps evenly trims each by far less.
         report.limitedBy = "write time";
     }
+    dt = std::min(dt, adjusted);
     report.deltaT = dt;
 
     // Every verletCorrectorInterval steps an Euler step decouples the two

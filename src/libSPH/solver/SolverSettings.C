@@ -65,7 +65,15 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     else
     {
         const std::string mean = visc.getChoiceOrDefault("interfaceMean", {"harmonic", "arithmetic"}, "harmonic");
-        s.features.viscosity = mean == "harmonic" ? ViscosityChoice::laminarHarmonic : ViscosityChoice::laminarArithmetic;
+        const bool corrected = visc.getOrDefault<bool>("laplacianCorrection", false);
+        if (mean == "harmonic")
+        {
+            s.features.viscosity = corrected ? ViscosityChoice::laminarHarmonicCorrected : ViscosityChoice::laminarHarmonic;
+        }
+        else
+        {
+            s.features.viscosity = corrected ? ViscosityChoice::laminarArithmeticCorrected : ViscosityChoice::laminarArithmetic;
+        }
     }
 
     if (const Dictionary* dd = schemes.findDict("densityDiffusion"))

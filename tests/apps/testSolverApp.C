@@ -1,0 +1,264 @@
+// sphFoam run as a user runs it: restart equals an uninterrupted run, bad
+// input exits 1 naming file, line and keyword without touching results, an
+// unstable run stops with the particle named and its last good state written,
+// stopAt writeNow and SIGTERM write and stop.
+#include "FieldIO.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct Result
+{
+    int status;
+    std::string output;
+};
+
+Result shell(const std::string& command)
+{
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (pipe && std::fgets(buf.data(), buf.size(), pipe))
+    {
+        out += buf.data();
+    }
+    const int st = pipe ? ::pclose(pipe) : -1;
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream is(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+std::map<std::string, std::string> snapshot(const fs::path& dir)
+{
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+    {
+        if (e.is_regular_file() && e.path().filename().string().rfind("log.", 0) != 0)
+        {
+            files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+        }
+    }
+    return files;
+}
+
+const std::string bin = SPH_BIN_DIR;
+
+// A small two-layer channel: periodic in x, no-slip walls, body force.
+class SolverCaseTest : public ::testing::Test
+{
+protected:
+    fs::path dir;
+
+    void SetUp() override
+    {
+        dir = fs::temp_directory_path()
+            / ("sphSolver_" + std::to_string(::getpid()) + "_"
+               + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir / "system");
+        fs::create_directories(dir / "constant");
+        write("constant/phaseProperties",
+              "FoamFile { object phaseProperties; }\nphases (top bottom);\n"
+              "top { rho0 500; nu 0.5e-6; c0 0.05; gamma 7; }\nbottom { rho0 1000; nu 1e-6; c0 0.05; gamma 7; }\n");
+        write("constant/g", "FoamFile { object g; }\ndimensions [0 1 -2 0 0 0 0];\nvalue (0 0 0);\n");
+        write("constant/bodyForce", "FoamFile { object bodyForce; }\ndimensions [0 1 -2 0 0 0 0];\nvalue (1e-4 0 0);\n");
+        write("system/sphParticlesDict",
+              "FoamFile { object sphParticlesDict; }\ndimensions 2; dp 1e-4; hByDp 1.4142135623730951;\n"
+              "domain { min (-0.5e-3 -0.5e-3 0); max (0.5e-3 0.5e-3 0); periodic (x); }\n"
+              "fluid { b { shape { type box; min (-0.5e-3 -0.5e-3 0); max (0.5e-3 0 0); } phase bottom; }\n"
+              "        t { shape { type box; min (-0.5e-3 0 0); max (0.5e-3 0.5e-3 0); } phase top; } }\n"
+              "walls { lo { layers 3; sides (yMin); phase bottom; } hi { layers 3; sides (yMax); phase top; } }\n");
+        write("system/sphSchemes", schemes());
+        write("system/controlDict", controlDict(0.02, 0.01));
+        const Result r = run("sphParticles");
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    static std::string schemes()
+    {
+        return "FoamFile { object sphSchemes; }\n"       // 1
+               "kernel wendlandC2;\n"                    // 2
+               "timeScheme symplectic;\n"                // 3
+               "momentum multiphase;\n"                  // 4
+               "viscosity\n"                             // 5
+               "{\n"                                     // 6
+               "    type laminar;\n"                     // 7
+               "    laplacianCorrection yes;\n"          // 8
+               "}\n"                                     // 9
+               "boundary { type noSlip; }\n";            // 10
+    }
+
+    static std::string controlDict(double endTime, double writeInterval, const std::string& extra = "")
+    {
+        return "FoamFile { object controlDict; }\napplication sphFoam;\nstartFrom latestTime;\nstopAt endTime;\n"
+               "endTime " + std::to_string(endTime) + ";\ndeltaT 1e-4;\nwriteControl adjustableRunTime;\n"
+               "writeInterval " + std::to_string(writeInterval) + ";\nwriteFormat binary;\nadjustTimeStep yes;\nmaxCo 0.2;\n"
+               + extra;
+    }
+
+    void write(const std::string& rel, const std::string& text) { std::ofstream(dir / rel) << text; }
+    Result run(const std::string& app, const std::string& args = "")
+    {
+        return shell(bin + "/" + app + " -case " + dir.string() + " " + args);
+    }
+};
+
+} // namespace
+
+TEST_F(SolverCaseTest, restartEqualsAnUninterruptedRun)
+{
+    // Uninterrupted to 0.02 s, in a copy.
+    const fs::path whole = dir.string() + "_whole";
+    fs::remove_all(whole);
+    fs::copy(dir, whole, fs::copy_options::recursive);
+    Result r = shell(bin + "/sphFoam -case " + whole.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+
+    // Stopped at 0.01 s, then restarted from the latest time to 0.02 s.
+    write("system/controlDict", controlDict(0.01, 0.01));
+    r = run("sphFoam");
+    ASSERT_EQ(r.status, 0) << r.output;
+    write("system/controlDict", controlDict(0.02, 0.01));
+    r = run("sphFoam");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Reading particle fields from " + dir.string() + "/0.01"), std::string::npos) << r.output;
+
+    // Equal to round-off: the restarted run's clock starts from the written
+    // time without the uninterrupted run's summation compensation, which
+    // moves later step lengths by an ulp or so.
+    auto close = [](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+        ASSERT_EQ(a.size(), b.size()) << what;
+        double scale = 0;
+        for (double v : a) scale = std::max(scale, std::abs(v));
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            ASSERT_NEAR(a[i], b[i], 1e-10 * scale) << what << " of particle " << i;
+        }
+    };
+    auto components = [](const std::vector<sph::Vector>& v) {
+        std::vector<double> c;
+        for (const auto& x : v) { c.push_back(x.x); c.push_back(x.y); c.push_back(x.z); }
+        return c;
+    };
+    const fs::path a = dir / "0.02", b = whole / "0.02";
+    close(components(sph::readField<sph::Vector>((a / "position").string())),
+          components(sph::readField<sph::Vector>((b / "position").string())), "position");
+    close(components(sph::readField<sph::Vector>((a / "U").string())),
+          components(sph::readField<sph::Vector>((b / "U").string())), "U");
+    close(sph::readField<double>((a / "rho").string()), sph::readField<double>((b / "rho").string()), "rho");
+    EXPECT_EQ(sph::readField<int>((a / "phase").string()), sph::readField<int>((b / "phase").string()));
+    const sph::Dictionary ta = sph::Dictionary::read((a / "uniform/time").string());
+    const sph::Dictionary tb = sph::Dictionary::read((b / "uniform/time").string());
+    EXPECT_EQ(ta.get<long>("index"), tb.get<long>("index"));
+    EXPECT_EQ(ta.get<double>("value"), tb.get<double>("value"));
+    fs::remove_all(whole);
+}
+
+TEST_F(SolverCaseTest, malformedSchemesLeaveResultsUntouched)
+{
+    ASSERT_EQ(run("sphFoam").status, 0);
+    const auto before = snapshot(dir);
+    write("system/sphSchemes", schemes().replace(schemes().find("type laminar;"), 13, "type laminr;"));
+    const auto edited = snapshot(dir);
+    const Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("FOAM FATAL IO ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("file: " + (dir / "system/sphSchemes").string() + " at line 7."), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("keyword: type"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("artificial"), std::string::npos) << "valid names listed:\n" << r.output;
+    EXPECT_EQ(snapshot(dir), edited);
+    EXPECT_EQ(before.size(), edited.size());
+}
+
+TEST_F(SolverCaseTest, missingSemicolonInControlDict)
+{
+    write("system/controlDict", controlDict(0.02, 0.01).replace(controlDict(0.02, 0.01).find("maxCo 0.2;"), 10, "maxCo 0.2\n"));
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("FOAM FATAL IO ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("keyword: maxCo"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+}
+
+TEST_F(SolverCaseTest, dryRunNamesTheCompiledLoopAndWritesNothing)
+{
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Particle loop compiled for: 2D kernel:wendlandC2 viscosity:laminar (harmonic interface mean, "
+                            "Laplacian corrected) momentum:multiphase densityDiffusion:none boundary:noSlip"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+}
+
+TEST_F(SolverCaseTest, unstableRunStopsWithTheParticleAndWritesItsLastGoodState)
+{
+    // A fixed step a thousand times too long.
+    write("system/controlDict", controlDict(1, 0.5).replace(controlDict(1, 0.5).find("adjustTimeStep yes;"), 19,
+                                                            "adjustTimeStep no;").replace(controlDict(1, 0.5).find("deltaT 1e-4;"), 12, "deltaT 0.5;"));
+    const Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("Particle "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("last good state"), std::string::npos) << r.output;
+}
+
+TEST_F(SolverCaseTest, stopAtWriteNowAndSigtermWriteAndStop)
+{
+    write("system/controlDict", controlDict(100, 50, "progressInterval 0.2;\n"));
+    // Start a long run, then ask it to stop through the controlDict.
+    const std::string log = (dir / "log.sphFoam").string();
+    std::thread runner([&] { shell(bin + "/sphFoam -case " + dir.string() + " > " + log); });
+    for (int i = 0; i < 200 && slurp(log).find("Time = ") == std::string::npos; ++i)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new mtime second
+    write("system/controlDict", controlDict(100, 50, "progressInterval 0.2;\n").replace(
+                                    controlDict(100, 50).find("stopAt endTime;"), 15, "stopAt writeNow;"));
+    runner.join();
+    const std::string out = slurp(log);
+    EXPECT_NE(out.find("stopAt writeNow"), std::string::npos) << out;
+    EXPECT_NE(out.find("End"), std::string::npos) << out;
+    std::size_t times = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        times += e.is_directory() && std::isdigit(static_cast<unsigned char>(e.path().filename().string()[0]));
+    }
+    EXPECT_EQ(times, 2u) << "0 and the time written on writeNow";
+
+    // SIGTERM: the same, through the signal handler.
+    write("system/controlDict", controlDict(100, 50, "progressInterval 0.2;\n"));
+    const Result r = shell("( " + bin + "/sphFoam -case " + dir.string() + " > " + log + " & pid=$!; "
+                           "for i in $(seq 100); do grep -q 'Time = ' " + log + " && break; sleep 0.05; done; "
+                           "kill -TERM $pid; wait $pid; echo status=$? )");
+    EXPECT_NE(r.output.find("status=0"), std::string::npos) << r.output;
+    const std::string out2 = slurp(log);
+    EXPECT_NE(out2.find("Signal 15 received"), std::string::npos) << out2;
+    EXPECT_NE(out2.find("(signal)"), std::string::npos) << out2;
+}
