@@ -21,6 +21,7 @@ int main(int argc, char** argv)
             return 0;
         }
         std::cout << "Starting time loop\n\n";
+        run.start();
         while (run.running())
         {
             run.advance();

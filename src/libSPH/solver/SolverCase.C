@@ -195,6 +195,11 @@ void SolverCase::runFunctionObjects(bool writeTime)
     }
 }
 
+void SolverCase::start()
+{
+    runFunctionObjects(true);
+}
+
 void SolverCase::advance()
 {
     StepReport report;

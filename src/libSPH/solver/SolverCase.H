@@ -29,6 +29,10 @@ public:
     // Settings and what would run, for -dry-run.
     void printSummary(std::ostream& os) const;
 
+    // Runs the function objects on the start time (samples the initial
+    // state and stops a run whose function objects are set up wrongly).
+    void start();
+
     bool running() const { return !stop_; }
     // One time step, its log lines, writing and function objects.
     void advance();
