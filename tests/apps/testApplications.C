@@ -1,6 +1,8 @@
 // Runs the applications on real case directories: bad input exits 1 with
 // FOAM FATAL (IO) ERROR naming file, line and keyword, and never touches
 // results already on disk; -dry-run writes nothing; good input works.
+#include "../common/runCommand.H"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,46 +17,10 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct RunResult
-{
-    int status;
-    std::string output;  // stdout and stderr
-};
-
-RunResult run(const std::string& command)
-{
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe))
-    {
-        out += buf.data();
-    }
-    const int st = pipe ? ::pclose(pipe) : -1;
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream is(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-// Every file under dir with its contents, to compare before and after.
-std::map<std::string, std::string> snapshot(const fs::path& dir)
-{
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-    {
-        if (e.is_regular_file())
-        {
-            files[fs::relative(e.path(), dir).string()] = slurp(e.path());
-        }
-    }
-    return files;
-}
+using sphTestCommon::RunResult;
+using sphTestCommon::run;
+using sphTestCommon::slurp;
+using sphTestCommon::snapshot;
 
 const std::string bin = SPH_BIN_DIR;
 

@@ -2,6 +2,7 @@
 // input exits 1 naming file, line and keyword without touching results, an
 // unstable run stops with the particle named and its last good state written,
 // stopAt writeNow and SIGTERM write and stop.
+#include "../common/runCommand.H"
 #include "FieldIO.H"
 
 #include <gtest/gtest.h>
@@ -24,44 +25,17 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct Result
-{
-    int status;
-    std::string output;
-};
+using Result = sphTestCommon::RunResult;
+using sphTestCommon::slurp;
 
 Result shell(const std::string& command)
 {
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe))
-    {
-        out += buf.data();
-    }
-    const int st = pipe ? ::pclose(pipe) : -1;
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream is(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
+    return sphTestCommon::run(command);
 }
 
 std::map<std::string, std::string> snapshot(const fs::path& dir)
 {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-    {
-        if (e.is_regular_file() && e.path().filename().string().rfind("log.", 0) != 0)
-        {
-            files[fs::relative(e.path(), dir).string()] = slurp(e.path());
-        }
-    }
-    return files;
+    return sphTestCommon::snapshot(dir, false);
 }
 
 const std::string bin = SPH_BIN_DIR;

@@ -5,6 +5,7 @@
 #include "LineSampler.H"
 #include "TimeDirectory.H"
 #include "samplingTestCase.H"
+#include "../common/runCommand.H"
 
 #include <array>
 #include <cstdio>
@@ -17,24 +18,8 @@ using namespace sphTest;
 namespace
 {
 
-struct RunResult
-{
-    int status;
-    std::string output;
-};
-
-RunResult run(const std::string& command)
-{
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe))
-    {
-        out += buf.data();
-    }
-    const int st = pipe ? ::pclose(pipe) : -1;
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+using sphTestCommon::RunResult;
+using sphTestCommon::run;
 
 std::map<std::string, std::string> snapshot(const fs::path& dir)
 {

@@ -271,23 +271,29 @@ StepReport SPHSystem::step(long index, const TimeStepLimits& limits, const std::
     return settings_.timeScheme == TimeScheme::symplectic ? symplectic(limits, adjust) : verlet(index, limits, adjust);
 }
 
-static bool isFluid(int k) { return k == static_cast<int>(ParticleKind::fluid); }
-
-StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+StepReport SPHSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
 {
-    const int n = static_cast<int>(f_.size());
-    const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
     evaluate(f_.position, f_.U, f_.rho);
     StepReport report;
-    double dt = deltaT(limits, report.limitedBy);
+    const double dt = deltaT(limits, report.limitedBy);
     const double adjusted = adjust(dt);
     if (adjusted < 0.99 * dt)
     {
         // Only a real shortening is named: spreading steps evenly trims each by far less.
         report.limitedBy = "write time";
     }
-    dt = std::min(dt, adjusted);
-    report.deltaT = dt;
+    report.deltaT = std::min(dt, adjusted);
+    return report;
+}
+
+static bool isFluid(int k) { return k == static_cast<int>(ParticleKind::fluid); }
+
+StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+{
+    const int n = static_cast<int>(f_.size());
+    const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
+    const StepReport report = ratesAndDeltaT(limits, adjust);
+    const double dt = report.deltaT;
 
     // Predictor: half a step with the rates at n.
     xHalf_.resize(f_.size());
@@ -344,17 +350,8 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
 {
     const int n = static_cast<int>(f_.size());
     const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
-    evaluate(f_.position, f_.U, f_.rho);
-    StepReport report;
-    double dt = deltaT(limits, report.limitedBy);
-    const double adjusted = adjust(dt);
-    if (adjusted < 0.99 * dt)
-    {
-        // Only a real shortening is named: spreading steps evenly trims each by far less.
-        report.limitedBy = "write time";
-    }
-    dt = std::min(dt, adjusted);
-    report.deltaT = dt;
+    const StepReport report = ratesAndDeltaT(limits, adjust);
+    const double dt = report.deltaT;
 
     // Every verletCorrectorInterval steps an Euler step decouples the two
     // leapfrog levels (Monaghan 1994; DualSPHysics' VerletSteps).

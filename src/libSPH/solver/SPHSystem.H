@@ -56,6 +56,8 @@ public:
 private:
     void evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho);
     double deltaT(const TimeStepLimits& limits, std::string& limitedBy) const;
+    // Rates at the current state and the step they allow (both schemes start so).
+    StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     void reorderByCell();
     void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
     StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
