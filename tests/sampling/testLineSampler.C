@@ -171,6 +171,47 @@ TEST(LineSampler, WallParticlesAreLeftOut)
     EXPECT_EQ(w.find("FOAM Warning"), w.rfind("FOAM Warning")) << "warned more than once:\n" << w;
 }
 
+// No-slip walls: the velocity next to a wall is the field the wall model
+// defines, with wall particles mirrored about the wall speed. A shear flow
+// u = g y over a wall at y = 0 moving at 0 then reads 0 on the wall (to the
+// lattice's error) where the fluid-only average reads the first layers' mean;
+// scalars stay fluid-only.
+TEST(LineSampler, NoSlipWallsAreSampledWithTheirMirroredVelocity)
+{
+    const double g = 2.0;
+    ParticleFields f;
+    addLattice(f, 20, 10, dp, Vector(), fluid, [&](const Vector& x, Vector& U, double&, double& p, int&) {
+        U = Vector(g * x.y, 0, 0);
+        p = 5;
+    });
+    addLattice(f, 20, 3, dp, Vector(0, -0.3, 0), wall, [](const Vector&, Vector& U, double&, double& p, int&) {
+        U = Vector();
+        p = 1e9;
+    });
+    LineSampler s = sampler("(U p)", "(" + line("wall", "y", Vector(1, 0, 0), Vector(1, 0.3, 0), 4) + ")");
+    RunState state = makeState(f);
+    const auto fluidOnly = s.sample(state);
+    state.noSlipWalls = true;
+    const auto mirrored = s.sample(state);
+    ASSERT_EQ(mirrored[0].points.size(), 4u);
+    // On the wall: the mirrored field passes close to the wall speed (the
+    // mirror is the fluid average over the support, first order: measured
+    // 0.047 g dp here)...
+    EXPECT_LT(std::abs(mirrored[0].vectors[0][0].x), 0.1 * g * dp);
+    // ...the fluid-only average does not (about the first layers' speed).
+    EXPECT_GT(fluidOnly[0].vectors[0][0].x, 0.3 * g * dp);
+    // Away from the wall (y >= 2h) both are the linear field.
+    for (std::size_t k = 3; k < 4; ++k)
+    {
+        EXPECT_NEAR(mirrored[0].vectors[0][k].x, g * 0.3, 1e-9);
+        EXPECT_NEAR(fluidOnly[0].vectors[0][k].x, g * 0.3, 1e-9);
+    }
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+        EXPECT_NEAR(mirrored[0].scalars[0][k], 5, 5e-12);  // p never sees the walls
+    }
+}
+
 // Periodic in x over [0, 1): a point near x = 1 sees the particles near
 // x = 0, and a point beyond the period is its image inside.
 TEST(LineSampler, PeriodicDirectionsWrap)

@@ -33,6 +33,10 @@ struct RunState
     // Periodic directions of the case and their period (constant/domain):
     // sampling near one end of a periodic direction sees the other end.
     PeriodicBox periodic;
+    // Walls of the no-slip model (Adami et al. 2012): the velocity near a
+    // wall is sampled with the wall particles' mirrored velocities, the
+    // field the model defines, so a point on the wall reads the wall speed.
+    bool noSlipWalls = false;
 };
 
 class FunctionObject

@@ -1,5 +1,9 @@
 #include "LineSampler.H"
+#include "NoSlipWall.H"
+#include "ParticleKind.H"
 #include "ShepardInterpolator.H"
+
+#include <memory>
 #include "error.H"
 #include "fileOps.H"
 #include "numberFormat.H"
@@ -135,6 +139,32 @@ std::vector<LineSampler::Result> LineSampler::sample(const RunState& state)
 
     const ShepardInterpolator interp(f, state.kernelW, state.kernelSupport, state.periodic, state.dimensions);
     std::vector<ShepardInterpolator::Weight> w;
+
+    // No-slip walls: U near a wall is the field the wall model defines, with
+    // each wall particle's velocity mirrored about its own from the fluid
+    // average there (NoSlipWall.H). The other fields stay fluid-only.
+    std::unique_ptr<ShepardInterpolator> withWalls;
+    std::vector<Vector> wallU;
+    if (state.noSlipWalls)
+    {
+        withWalls = std::make_unique<ShepardInterpolator>(f, state.kernelW, state.kernelSupport, state.periodic,
+                                                          state.dimensions, true);
+        wallU = f.U;
+        for (std::size_t j = 0; j < f.size(); ++j)
+        {
+            if (isBoundaryKind(f.kind[j]))
+            {
+                const double sumW = interp.weights(f.position[j], w);
+                Vector mean;
+                for (const auto& wj : w)
+                {
+                    mean += wj.w * f.U[static_cast<std::size_t>(wj.particle)];
+                }
+                wallU[j] = sumW > 0 ? noSlipWallVelocity(f.U[j], mean / sumW) : f.U[j];
+            }
+        }
+    }
+    std::vector<ShepardInterpolator::Weight> ww;
     std::vector<Result> results;
     for (std::size_t si = 0; si < sets_.size(); ++si)
     {
@@ -168,6 +198,16 @@ std::vector<LineSampler::Result> LineSampler::sample(const RunState& state)
             {
                 const std::vector<Vector>& v = *vectorSources[k].vector;
                 Vector a;
+                if (withWalls && &v == &f.U)
+                {
+                    const double sumAll = withWalls->weights(set.points()[pi], ww);
+                    for (const auto& wj : ww)
+                    {
+                        a += wj.w * wallU[static_cast<std::size_t>(wj.particle)];
+                    }
+                    r.vectors[k].push_back(a / sumAll);
+                    continue;
+                }
                 for (const auto& wj : w)
                 {
                     a += wj.w * v[static_cast<std::size_t>(wj.particle)];

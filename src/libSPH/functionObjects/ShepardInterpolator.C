@@ -11,7 +11,8 @@ namespace sph
 {
 
 ShepardInterpolator::ShepardInterpolator(const ParticleFields& f, std::function<double(double, double)> W,
-                                         double support, const PeriodicBox& periodic, int dimensions)
+                                         double support, const PeriodicBox& periodic, int dimensions,
+                                         bool withWalls)
     : W_(std::move(W)), support_(support), box_(periodic), dims_(dimensions)
 {
     f.checkSizes();
@@ -40,7 +41,7 @@ ShepardInterpolator::ShepardInterpolator(const ParticleFields& f, std::function<
     std::vector<int> fluid;
     for (std::size_t i = 0; i < f.size(); ++i)
     {
-        if (f.kind[i] == static_cast<int>(ParticleKind::fluid))
+        if (f.kind[i] == static_cast<int>(ParticleKind::fluid) || (withWalls && isBoundaryKind(f.kind[i])))
         {
             fluid.push_back(static_cast<int>(i));
         }

@@ -36,8 +36,10 @@ public:
     // Bins the fluid particles of f, which must outlive this object.
     // W and support (in units of h) are the run's kernel. Only the first
     // `dimensions` coordinates count in distances (2-D: z is ignored).
+    // withWalls: the wall particles are binned too (the sampler weighs them
+    // with their no-slip velocity; see RunState::noSlipWalls).
     ShepardInterpolator(const ParticleFields& f, std::function<double(double r, double h)> W, double support,
-                        const PeriodicBox& periodic, int dimensions);
+                        const PeriodicBox& periodic, int dimensions, bool withWalls = false);
 
     // Fills out with the weights of every fluid particle (every periodic
     // image) whose support holds x and returns their sum; 0 means that no

@@ -6,6 +6,7 @@
 #include "ContinuityTerm.H"
 #include "DensityDiffusionTerm.H"
 #include "LaminarViscosity.H"
+#include "NoSlipWall.H"
 #include "ParticleKind.H"
 #include "PressureTerm.H"
 #include "RateEvaluator.H"
@@ -63,8 +64,7 @@ public:
                     pw = std::max(pw, -0.99 * ph.B);
                     out.p[i] = pw;
                     out.rho[i] = TaitEquationOfState(ph.rho0, ph.gamma, ph.B).density(pw);
-                    // Eq. 23: the wall velocity mirrored about the prescribed one.
-                    out.uViscous[i] = 2.0 * in.u[i] - sumU / sumW;
+                    out.uViscous[i] = noSlipWallVelocity(in.u[i], sumU / sumW);
                 }
                 else
                 {

@@ -189,6 +189,7 @@ void SolverCase::runFunctionObjects(bool writeTime)
     RunState state{system_->fields(), time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_,
                    settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
                    settings_.periodic};
+    state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
     for (auto& fo : functions_)
     {
         fo->execute(state);

@@ -69,15 +69,21 @@ CaseGeometry readDomain(const ArgList& args)
 }
 
 // The run's kernel, from system/sphSchemes as the solver reads it.
-std::function<double(double, double)> readKernel(const ArgList& args, int dims, std::string& name)
+std::function<double(double, double)> readKernel(const ArgList& args, int dims, std::string& name, bool& noSlipWalls)
 {
     const std::string path = args.path("system/sphSchemes");
     name = "wendlandC2";
+    noSlipWalls = false;
     if (isFile(path))
     {
         std::cout << "Reading " << path << '\n';
         const Dictionary schemes = Dictionary::read(path);
         name = schemes.getChoiceOrDefault("kernel", {"wendlandC2", "cubicSpline"}, "wendlandC2");
+        // The wall model decides what the velocity is next to a wall (RunState::noSlipWalls).
+        if (const Dictionary* b = schemes.findDict("boundary"))
+        {
+            noSlipWalls = b->getChoiceOrDefault("type", {"dynamic", "noSlip"}, "dynamic") == "noSlip";
+        }
     }
     else
     {
@@ -122,7 +128,8 @@ int main(int argc, char** argv)
         LineSampler sampler(dict);
         const CaseGeometry geometry = readDomain(args);
         std::string kernelName;
-        const auto W = readKernel(args, geometry.dimensions, kernelName);
+        bool noSlipWalls = false;
+        const auto W = readKernel(args, geometry.dimensions, kernelName, noSlipWalls);
         constexpr double support = WendlandC2Kernel<2>::support;
         static_assert(CubicSplineKernel<2>::support == support, "both kernels reach 2 h");
         reportUnusedKeys(std::cout, dict);
@@ -156,8 +163,9 @@ int main(int argc, char** argv)
             std::cout << "\nTime = " << t.name << '\n';
             TimeState ts;
             const ParticleFields fields = readTimeDirectory(args.caseDir(), t.name, &ts);
-            const RunState state{fields,   ts.value,           ts.index, t.name, true, args.caseDir(),
-                                 geometry.dimensions, W, support, geometry.periodic};
+            RunState state{fields,   ts.value,           ts.index, t.name, true, args.caseDir(),
+                           geometry.dimensions, W, support, geometry.periodic};
+            state.noSlipWalls = noSlipWalls;
             auto results = sampler.sample(state);
             for (const auto& r : results)
             {
