@@ -191,6 +191,20 @@ TEST_F(SolverCaseTest, dryRunNamesTheCompiledLoopAndWritesNothing)
     EXPECT_EQ(snapshot(dir), before);
 }
 
+TEST_F(SolverCaseTest, dryRunCatchesAMisspeltSampledField)
+{
+    write("system/controlDict", controlDict(0.02, 0.01,
+                                            "functions\n{\n    profile\n    {\n        type sets;\n"
+                                            "        fields (Ux);\n        sets { c { type uniform; axis y; start (0 -5e-4 0); "
+                                            "end (0 5e-4 0); nPoints 5; } }\n    }\n}\n"));
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("keyword: fields"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Ux"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+}
+
 TEST_F(SolverCaseTest, unstableRunStopsWithTheParticleAndWritesItsLastGoodState)
 {
     // A fixed step a thousand times too long.

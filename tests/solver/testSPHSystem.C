@@ -238,3 +238,81 @@ TEST(SPHSystem, unsupportedCombinationListsTheSupportedOnes)
     }
     EXPECT_EQ(supportedFeatureKeys().size(), 240u);
 }
+
+// 3-D: a still water column in a box of dynamic-boundary walls, and momentum
+// in a triply periodic box, through the 3-D particle loops.
+TEST(SPHSystem3D, stillTankStaysStill)
+{
+    SolverSettings s = settings2D(ViscosityChoice::artificial, MomentumChoice::standard, BoundaryChoice::dynamic);
+    s.features.dim = 3;
+    s.dimensions = 3;
+    s.g = Vector(0, 0, -9.81);
+    const double dp = 0.02, H = 0.12;
+    const int n = static_cast<int>(std::lround(H / dp));
+    const double c0 = 10 * std::sqrt(9.81 * H) * 1.5;
+    s.phases.n = 1;
+    s.phases.phase[0] = phase(1000, c0, 0, 0.1);
+    s.phaseNames = {"water"};
+    ParticleFields f;
+    f.phaseNames = s.phaseNames;
+    const TaitEquationOfState eos(1000, 7, s.phases[0].B);
+    for (int k = -3; k < n; ++k)
+        for (int j = -3; j < n + 3; ++j)
+            for (int i = -3; i < n + 3; ++i)
+            {
+                const Vector x((i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp);
+                const bool wall = i < 0 || j < 0 || k < 0 || i >= n || j >= n;
+                const double p = 1000 * 9.81 * (H - x.z);
+                f.append(x, Vector(), eos.density(p), p, 1000 * dp * dp * dp, 1.3 * dp, 0,
+                         static_cast<int>(wall ? ParticleKind::wall : ParticleKind::fluid));
+            }
+    SPHSystem sys(f, s);
+    EXPECT_EQ(sys.evaluator().key().dim, 3);
+    run(sys, 0.15);
+    // Measured 0.06 % of sqrt(g H); a 3-D kernel normalised as 2-D, or a
+    // missing z neighbour layer, sends the column flying.
+    EXPECT_LT(maxFluidSpeed(sys.fields()), 0.02 * std::sqrt(9.81 * H));
+}
+
+TEST(SPHSystem3D, momentumIsConservedInAPeriodicBox)
+{
+    SolverSettings s = settings2D(ViscosityChoice::laminarHarmonic, MomentumChoice::multiphase, BoundaryChoice::dynamic);
+    s.features.dim = 3;
+    s.dimensions = 3;
+    s.periodic.periodic = {{true, true, true}};
+    s.periodic.min = Vector(0, 0, 0);
+    s.periodic.max = Vector(0.4, 0.4, 0.4);
+    s.phases.n = 1;
+    s.phases.phase[0] = phase(1000, 10, 1e-3, 0);
+    s.phaseNames = {"a"};
+    ParticleFields f;
+    f.phaseNames = s.phaseNames;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    const double dp = 0.05;
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 8; ++j)
+            for (int i = 0; i < 8; ++i)
+            {
+                f.append(Vector((i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp), Vector(u(rng), u(rng), u(rng)), 1000, 0,
+                         1000 * dp * dp * dp, 1.3 * dp, 0, 0);
+            }
+    SPHSystem sys(f, s);
+    Vector before;
+    double scale = 0;
+    for (std::size_t i = 0; i < sys.size(); ++i)
+    {
+        before += sys.fields().mass[i] * sys.fields().U[i];
+        scale += sys.fields().mass[i] * mag(sys.fields().U[i]);
+    }
+    run(sys, 0.02);
+    Vector after;
+    for (std::size_t i = 0; i < sys.size(); ++i)
+    {
+        after += sys.fields().mass[i] * sys.fields().U[i];
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+        EXPECT_NEAR(after[a], before[a], 1e-12 * scale) << "component " << a;
+    }
+}

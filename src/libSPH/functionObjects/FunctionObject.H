@@ -50,6 +50,10 @@ public:
     // Called after every step (and once for the start time).
     virtual void execute(const RunState& state) = 0;
 
+    // Checks the set-up against the fields of the run without writing
+    // anything (sphFoam -dry-run); a FatalIOError names the keyword.
+    virtual void check(const RunState& state) const { (void)state; }
+
 private:
     std::string name_;
 };

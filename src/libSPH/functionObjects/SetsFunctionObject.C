@@ -31,6 +31,11 @@ std::string SetsFunctionObject::outputDir(const RunState& state) const
     return state.caseDir + "/postProcessing/" + name() + "/" + state.timeName;
 }
 
+void SetsFunctionObject::check(const RunState& state) const
+{
+    sampler_.checkFields(state.fields);
+}
+
 void SetsFunctionObject::execute(const RunState& state)
 {
     if (!checked_)

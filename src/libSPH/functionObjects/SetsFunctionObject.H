@@ -38,6 +38,7 @@ public:
     // run at its start, not at the first write), then samples and writes
     // when writeControl says so.
     void execute(const RunState& state) override;
+    void check(const RunState& state) const override;
 
     static const std::vector<std::string>& writeControlNames();
 

@@ -109,6 +109,7 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
 
 void SolverCase::printSummary(std::ostream& os) const
 {
+    checkFunctionObjects();
     os << "\nTime controls:\n";
     controls_.print(os);
     os << '\n';
@@ -179,20 +180,35 @@ void SolverCase::write(const char* why)
     log_ << "    Writing time " << name << " (" << why << ")\n";
 }
 
+RunState SolverCase::runState(bool writeTime) const
+{
+    const RateEvaluator& ev = system_->evaluator();
+    RunState state{system_->fields(), time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_,
+                   settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
+                   settings_.periodic};
+    state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
+    return state;
+}
+
 void SolverCase::runFunctionObjects(bool writeTime)
 {
     if (functions_.empty())
     {
         return;
     }
-    const RateEvaluator& ev = system_->evaluator();
-    RunState state{system_->fields(), time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_,
-                   settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
-                   settings_.periodic};
-    state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
+    const RunState state = runState(writeTime);
     for (auto& fo : functions_)
     {
         fo->execute(state);
+    }
+}
+
+void SolverCase::checkFunctionObjects() const
+{
+    const RunState state = runState(false);
+    for (const auto& fo : functions_)
+    {
+        fo->check(state);
     }
 }
 

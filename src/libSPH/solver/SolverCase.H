@@ -46,6 +46,8 @@ public:
 private:
     void write(const char* why);
     void runFunctionObjects(bool writeTime);
+    RunState runState(bool writeTime) const;
+    void checkFunctionObjects() const;
     void rereadControlDict();
     double adjustForWrite(double dt) const;
 
