@@ -316,3 +316,32 @@ TEST(SPHSystem3D, momentumIsConservedInAPeriodicBox)
         EXPECT_NEAR(after[a], before[a], 1e-12 * scale) << "component " << a;
     }
 }
+
+// Density diffusion in a still tank, through the whole loop: Fourtakas et
+// al.'s form removes the hydrostatic part of the density difference,
+// Molteni and Colagrossi's acts on it too (over long times it drifts; over
+// 0.3 s both stay below 0.12 % of sqrt(g H), measured: 0.078 and 0.113 %).
+class DiffusionTank : public ::testing::TestWithParam<std::tuple<DiffusionChoice, double>>
+{
+};
+
+TEST_P(DiffusionTank, staysStill)
+{
+    SolverSettings s = settings2D(ViscosityChoice::artificial, MomentumChoice::standard, BoundaryChoice::dynamic);
+    s.features.diffusion = std::get<0>(GetParam());
+    s.densityDiffusionDelta = 0.1;
+    s.g = Vector(0, -9.81, 0);
+    const double H = 0.2, W = 0.2, dp = 0.01;
+    const double c0 = 10 * std::sqrt(9.81 * H) * 1.5;
+    s.phases.n = 2;
+    s.phases.phase[0] = phase(1000, c0, 0, 0.1);
+    s.phases.phase[1] = phase(1000, c0, 0, 0.1);
+    s.phaseNames = {"top", "bottom"};
+    SPHSystem sys(twoLayerTank(s, dp, W, H), s);
+    run(sys, 0.3);
+    EXPECT_LT(maxFluidSpeed(sys.fields()), std::get<1>(GetParam()) * std::sqrt(9.81 * H));
+}
+
+INSTANTIATE_TEST_SUITE_P(Solver, DiffusionTank,
+                         ::testing::Values(std::make_tuple(DiffusionChoice::fourtakas, 0.005),
+                                           std::make_tuple(DiffusionChoice::molteni, 0.005)));
