@@ -319,8 +319,9 @@ TEST(SPHSystem3D, momentumIsConservedInAPeriodicBox)
 
 // Density diffusion in a still tank, through the whole loop: Fourtakas et
 // al.'s form removes the hydrostatic part of the density difference,
-// Molteni and Colagrossi's acts on it too (over long times it drifts; over
-// 0.3 s both stay below 0.12 % of sqrt(g H), measured: 0.078 and 0.113 %).
+// Molteni and Colagrossi's acts on all of it. Over 0.3 s both stay below
+// 0.12 % of sqrt(g H) (measured: 0.078 and 0.113 %); a sign error in the
+// term would pump the column within a few hundred steps.
 class DiffusionTank : public ::testing::TestWithParam<std::tuple<DiffusionChoice, double>>
 {
 };
