@@ -62,9 +62,11 @@ template<class T>
 static void permuteOne(std::vector<T>& v, const std::vector<int>& order)
 {
     std::vector<T> out(v.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
+    const long n = static_cast<long>(order.size());
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k)
     {
-        out[k] = v[static_cast<std::size_t>(order[k])];
+        out[static_cast<std::size_t>(k)] = v[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
     }
     v.swap(out);
 }

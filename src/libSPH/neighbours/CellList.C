@@ -43,14 +43,24 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
         lo.z = std::numeric_limits<double>::max();
         hi.z = -std::numeric_limits<double>::max();
     }
-    for (const Vector& p : x)
+    double lx = lo.x, ly = lo.y, lz = lo.z, hx = hi.x, hy = hi.y, hz = hi.z;
+    const long np = static_cast<long>(x.size());
+#pragma omp parallel for reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) schedule(static)
+    for (long i = 0; i < np; ++i)
     {
-        for (int a = 0; a < dimensions; ++a)
+        const Vector& p = x[static_cast<std::size_t>(i)];
+        lx = std::min(lx, p.x);
+        ly = std::min(ly, p.y);
+        hx = std::max(hx, p.x);
+        hy = std::max(hy, p.y);
+        if (dimensions == 3)
         {
-            lo[a] = std::min(lo[a], p[a]);
-            hi[a] = std::max(hi[a], p[a]);
+            lz = std::min(lz, p.z);
+            hz = std::max(hz, p.z);
         }
     }
+    lo = Vector(lx, ly, lz);
+    hi = Vector(hx, hy, hz);
     if (x.empty())
     {
         lo = hi = Vector();
@@ -98,10 +108,14 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     // Counting sort by cell: stable, so equal states give equal orders.
     cellStart_.assign(nCells + 1, 0);
     particleCell_.resize(x.size());
-    std::array<int, 3> c;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < np; ++i)
+    {
+        std::array<int, 3> c;
+        particleCell_[static_cast<std::size_t>(i)] = cellOf(x[static_cast<std::size_t>(i)], c);
+    }
     for (std::size_t i = 0; i < x.size(); ++i)
     {
-        particleCell_[i] = cellOf(x[i], c);
         ++cellStart_[static_cast<std::size_t>(particleCell_[i]) + 1];
     }
     for (std::size_t k = 0; k < nCells; ++k)
@@ -113,6 +127,14 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     for (std::size_t i = 0; i < x.size(); ++i)
     {
         sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(particleCell_[i])]++)] = static_cast<int>(i);
+    }
+}
+
+void CellList::markReordered()
+{
+    for (std::size_t k = 0; k < sorted_.size(); ++k)
+    {
+        sorted_[k] = static_cast<int>(k);
     }
 }
 

@@ -36,6 +36,10 @@ public:
     // True when sorted() is the identity (the caller reordered its data).
     bool isIdentity() const;
 
+    // The caller has reordered its particles by sorted(): the cells stay
+    // valid for the new order, with sorted() the identity (saves a build).
+    void markReordered();
+
     // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
     // rij = x_i - x_j with the periodic image offset applied.
     template<class F>

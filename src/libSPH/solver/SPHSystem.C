@@ -90,7 +90,12 @@ double SPHSystem::searchRadius() const
 void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho)
 {
     const int n = static_cast<int>(f_.size());
-    cells_.build(x, searchRadius(), settings_.periodic, settings_.dimensions);
+    // Right after reorderByCell the cells already describe these positions.
+    if (!(cellsMatchPositions_ && &x == &f_.position))
+    {
+        cells_.build(x, searchRadius(), settings_.periodic, settings_.dimensions);
+    }
+    cellsMatchPositions_ = false;
     const PhaseTable& phases = settings_.phases;
 
 #pragma omp parallel for schedule(static)
@@ -211,7 +216,9 @@ void SPHSystem::reorderByCell()
     if (!cells_.isIdentity())
     {
         f_.permute(cells_.sorted());
+        cells_.markReordered();
     }
+    cellsMatchPositions_ = true;
 }
 
 void SPHSystem::check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const

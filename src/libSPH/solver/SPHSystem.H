@@ -67,6 +67,7 @@ private:
     ParticleFields f_;
     std::unique_ptr<RateEvaluator> evaluator_;
     CellList cells_;
+    bool cellsMatchPositions_ = false;  // cells_ built for f_.position as it is now
     double hMax_ = 0;
     double nuMax_ = 0;
     Vector allowedMin_, allowedMax_;  // escape box in non-periodic directions
