@@ -266,3 +266,23 @@ z           $a.b;           // a keyword spelt with its dot wins
     EXPECT_EQ(d.findScoped("inletA.u")->valueText(), "1");
     EXPECT_EQ(d.findScoped("inletA.nope"), nullptr);
 }
+
+// The nearest dictionary that holds the first component decides, as in
+// OpenFOAM: an inner "a" without "b" makes "$a.b" undefined even though an
+// outer "a" has one.
+TEST(DictionaryMacros, scopedLookupStopsAtTheNearestHead)
+{
+    const char* text = "a { b 1; }\ninner\n{\n    a { c 2; }\n    x $a.c;\n    y $a.b;\n}\n";
+    try
+    {
+        sph::Dictionary::parse(text, "nearestHead");
+        FAIL() << "$a.b resolved through the outer a";
+    }
+    catch (const sph::FatalIOError& e)
+    {
+        EXPECT_EQ(e.line(), 6);
+        EXPECT_NE(e.message().find("$a.b"), std::string::npos) << e.message();
+    }
+    const auto d = sph::Dictionary::parse("a { b 1; }\ninner\n{\n    x $a.b;\n}\n", "outerHead");
+    EXPECT_EQ(d.subDict("inner").get<int>("x"), 1);
+}

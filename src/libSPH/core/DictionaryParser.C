@@ -539,11 +539,19 @@ const Entry* DictionaryParser::resolve(const std::string& macro) const
             search.push_back(*it);
         }
     }
+    // As OpenFOAM: the nearest scope that holds the first component decides;
+    // "$a.b" does not fall back to an outer "a" when the nearest one lacks b.
+    const std::string head = name.substr(0, name.find('.'));
     for (const Dictionary* d : search)
     {
-        if (const Entry* e = d->findScoped(name))
+        const Entry* e = d->findEntry(name);
+        if (e && e->keyword() == name)
         {
-            return e;
+            return e;  // a keyword spelt with its dots (not a pattern matching it)
+        }
+        if (d->findEntry(head))
+        {
+            return d->findScoped(name);
         }
     }
     return nullptr;
