@@ -1,8 +1,10 @@
 #include "PhaseProperties.H"
 #include "error.H"
+#include "TaitEquationOfState.H"
 #include "fileOps.H"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sph
 {
@@ -48,6 +50,37 @@ PhaseProperties::PhaseProperties(const Dictionary& dict) : dict_(dict)
         }
         p.alpha = d.getCheckOrDefault<double>("alpha", -1, [](const double& a) { return a >= 0; }, "zero or positive");
         phases_.push_back(p);
+    }
+    eos_ = dict_.getChoiceOrDefault("equationOfState", {"tait", "multiphaseTait"}, "tait") == "tait"
+        ? EquationOfStateChoice::tait
+        : EquationOfStateChoice::multiphaseTait;
+    applyEquationOfState();
+}
+
+void PhaseProperties::applyEquationOfState()
+{
+    if (eos_ == EquationOfStateChoice::tait)
+    {
+        for (Phase& p : phases_)
+        {
+            p.B = p.c0 > 0 ? TaitEquationOfState::bFromSoundSpeed(p.c0, p.rho0, p.gamma) : 0;
+        }
+        return;
+    }
+    // Eq. 13: B of the heaviest phase, matched by every lighter one so that
+    // the pressure is continuous at rest across an interface; each phase's
+    // sound speed follows from it.
+    const auto heaviest = std::max_element(phases_.begin(), phases_.end(),
+                                           [](const Phase& a, const Phase& b) { return a.rho0 < b.rho0; });
+    if (!(heaviest->c0 > 0))
+    {
+        dict_.subDict(heaviest->name).lookupEntry("c0");  // the standard "undefined" error, at the phase
+    }
+    const double B = TaitEquationOfState::bFromSoundSpeed(heaviest->c0, heaviest->rho0, heaviest->gamma);
+    for (Phase& p : phases_)
+    {
+        p.B = B;
+        p.c0 = std::sqrt(B * p.gamma / p.rho0);
     }
 }
 

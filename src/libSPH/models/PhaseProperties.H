@@ -6,6 +6,10 @@
 //
 // rho0 is required; the rest are optional here and required by the models
 // that use them (the solver checks).
+//
+//   equationOfState tait;             // each phase's B from its own c0 (eq. 11)
+//   equationOfState multiphaseTait;   // eq. 13: every phase takes the B of the
+//                                     // heaviest (from its c0), c0 = sqrt(B gamma / rho0)
 #include "Dictionary.H"
 
 #include <string>
@@ -22,7 +26,10 @@ struct Phase
     double c0 = 0;      // 0 = not given
     double nu = 0;      // kinematic viscosity, 0 = not given
     double alpha = -1;  // artificial viscosity of this phase, -1 = not given
+    double B = 0;       // Tait coefficient from the equation of state; 0 = no c0 to derive it
 };
+
+enum class EquationOfStateChoice { tait, multiphaseTait };
 
 class PhaseProperties
 {
@@ -37,10 +44,14 @@ public:
     int index(const std::string& name) const;
     std::vector<std::string> names() const;
     const Dictionary& dict() const { return dict_; }
+    EquationOfStateChoice equationOfState() const { return eos_; }
 
 private:
+    void applyEquationOfState();
+
     Dictionary dict_;
     std::vector<Phase> phases_;
+    EquationOfStateChoice eos_ = EquationOfStateChoice::tait;
 };
 
 } // namespace sph

@@ -122,7 +122,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
         s.bodyForce = readUniformVector(bodyForcePath, dimensions::acceleration);
     }
 
-    // Phases: Tait B from each phase's c0; viscosity as rho0 nu.
+    // Phases: B and c0 from the equation of state of phaseProperties; viscosity as rho0 nu.
     if (phaseProperties.size() > static_cast<std::size_t>(PhaseTable::maxPhases))
     {
         phaseProperties.dict().fatal("phases", "At most " + std::to_string(PhaseTable::maxPhases) + " phases are supported");
@@ -140,7 +140,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
         c.rho0 = p.rho0;
         c.gamma = p.gamma;
         c.c0 = p.c0;
-        c.B = TaitEquationOfState::bFromSoundSpeed(p.c0, p.rho0, p.gamma);
+        c.B = p.B;  // from the phases' equation of state (PhaseProperties)
         if (s.features.viscosity != ViscosityChoice::artificial)
         {
             if (!pd.found("nu"))

@@ -318,13 +318,13 @@ ParticleFields ParticleGenerator::generate()
         }
         else if (p != 0)
         {
-            if (phase.c0 <= 0)
+            if (phase.B <= 0)
             {
                 reg.dict->fatal("p", "Phase '" + phase.name + "' needs c0 in constant/phaseProperties to turn the "
                                          "initial pressure of region '" + reg.name + "' into a density (or give rho)");
             }
-            const TaitEquationOfState eos(phase.rho0, phase.gamma,
-                                          TaitEquationOfState::bFromSoundSpeed(phase.c0, phase.rho0, phase.gamma));
+            // The solver's equation of state (PhaseProperties), so the start is at rest.
+            const TaitEquationOfState eos(phase.rho0, phase.gamma, phase.B);
             if (p <= -eos.B)
             {
                 reg.dict->fatal("p", "Initial pressure " + formatScalar(p) + " at " + str(x)
