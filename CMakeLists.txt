@@ -26,17 +26,14 @@ set(SPH_CUDA_ARCHITECTURES "90" CACHE STRING "CUDA architectures to build for (9
 add_compile_options(-Wall -Wextra)
 
 # The commit each binary is built from, printed in every banner and recorded
-# beside measured figures in doc/.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    OUTPUT_VARIABLE SPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPH_GIT_COMMIT AND DEFINED ENV{SPH_GIT_COMMIT})
-    # A copy of the tree without .git (a GPU host) is told its commit.
-    set(SPH_GIT_COMMIT "$ENV{SPH_GIT_COMMIT}")
-endif()
-if(NOT SPH_GIT_COMMIT)
-    set(SPH_GIT_COMMIT "unknown")
-endif()
+# beside measured figures in doc/: regenerated at every build, not only at
+# configure time, so that a plain `cmake --build` never reports a stale one.
+set(SPH_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(sphGitCommit ALL
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${SPH_GENERATED_DIR}/sphGitCommit.H
+            -P ${PROJECT_SOURCE_DIR}/cmake/gitCommit.cmake
+    BYPRODUCTS ${SPH_GENERATED_DIR}/sphGitCommit.H
+    COMMENT "Recording the source commit")
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 

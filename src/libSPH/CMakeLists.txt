@@ -21,4 +21,5 @@ target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects)
 target_link_libraries(SPH PUBLIC OpenMP::OpenMP_CXX)
 target_compile_definitions(SPH PUBLIC SPH_VERSION="${PROJECT_VERSION}")
-set_source_files_properties(core/argList.C PROPERTIES COMPILE_DEFINITIONS SPH_GIT_COMMIT="${SPH_GIT_COMMIT}")
+add_dependencies(SPH sphGitCommit)
+target_include_directories(SPH PRIVATE ${SPH_GENERATED_DIR})

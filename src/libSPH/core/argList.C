@@ -15,9 +15,7 @@
 #ifndef SPH_VERSION
 #define SPH_VERSION "unknown"
 #endif
-#ifndef SPH_GIT_COMMIT
-#define SPH_GIT_COMMIT "unknown"
-#endif
+#include "sphGitCommit.H"  // generated at build time (cmake/gitCommit.cmake)
 
 namespace sph
 {
