@@ -7,6 +7,8 @@
 #include "geometry/UnionShape.H"
 
 #include <gmock/gmock.h>
+#include "invalidArgument.H"
+
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -18,19 +20,6 @@ using ::testing::HasSubstr;
 namespace
 {
 
-std::string invalidArgument(const std::function<void()>& make)
-{
-    try
-    {
-        make();
-    }
-    catch (const std::invalid_argument& err)
-    {
-        return err.what();
-    }
-    ADD_FAILURE() << "no std::invalid_argument thrown";
-    return "";
-}
 
 ShapePtr box2D(double x0, double y0, double x1, double y1)
 {

@@ -3,6 +3,8 @@
 #include "geometry/PolygonShape.H"
 
 #include <gmock/gmock.h>
+#include "invalidArgument.H"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,19 +18,6 @@ using ::testing::HasSubstr;
 namespace
 {
 
-std::string invalidArgument(const std::function<void()>& make)
-{
-    try
-    {
-        make();
-    }
-    catch (const std::invalid_argument& err)
-    {
-        return err.what();
-    }
-    ADD_FAILURE() << "no std::invalid_argument thrown";
-    return "";
-}
 
 // An L: [0,2]x[0,2] without the notch (1,2]x(1,2], counter-clockwise.
 std::vector<Vector> lShape()

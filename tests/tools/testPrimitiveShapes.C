@@ -5,6 +5,8 @@
 #include "geometry/SphereShape.H"
 
 #include <gmock/gmock.h>
+#include "invalidArgument.H"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,19 +20,6 @@ using ::testing::HasSubstr;
 namespace
 {
 
-std::string invalidArgument(const std::function<void()>& make)
-{
-    try
-    {
-        make();
-    }
-    catch (const std::invalid_argument& err)
-    {
-        return err.what();
-    }
-    ADD_FAILURE() << "no std::invalid_argument thrown";
-    return "";
-}
 
 void expectVectorNear(const Vector& a, const Vector& b, double tol)
 {

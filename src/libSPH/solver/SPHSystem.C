@@ -320,9 +320,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
 
     // Corrector (DualSPHysics' form): v from the half-step rates, x with the
     // mean velocity, rho by the exact solution of a linear rate.
-    xNew_.resize(f_.size());
-    uNew_.resize(f_.size());
-    rhoNew_.resize(f_.size());
+    resizeNewState();
     const PhaseTable& phases = settings_.phases;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
@@ -346,10 +344,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
         uNew_[s] = fluid ? f_.U[s] + dt * ace_[s] : f_.U[s];
         xNew_[s] = settings_.periodic.wrap(f_.position[s] + (0.5 * dt) * (f_.U[s] + uNew_[s]));
     }
-    check(xNew_, uNew_, rhoNew_);
-    f_.position.swap(xNew_);
-    f_.U.swap(uNew_);
-    f_.rho.swap(rhoNew_);
+    acceptNewState(nullptr, nullptr);
     return report;
 }
 
@@ -365,9 +360,7 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     const bool euler = index % settings_.verletCorrectorInterval == 0;
     std::vector<Vector>& uPrev = f_.extraVectors[verletPrevU];
     std::vector<double>& rhoPrev = f_.extraScalars[verletPrevRho];
-    xNew_.resize(f_.size());
-    uNew_.resize(f_.size());
-    rhoNew_.resize(f_.size());
+    resizeNewState();
     const PhaseTable& phases = settings_.phases;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
@@ -397,13 +390,28 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
             rhoNew_[s] = f_.rho[s];
         }
     }
-    check(xNew_, uNew_, rhoNew_);
-    uPrev.swap(f_.U);        // the level now current becomes the previous one
-    rhoPrev.swap(f_.rho);
+    acceptNewState(&uPrev, &rhoPrev);
+    return report;
+}
+
+void SPHSystem::resizeNewState()
+{
+    xNew_.resize(f_.size());
+    uNew_.resize(f_.size());
+    rhoNew_.resize(f_.size());
+}
+
+void SPHSystem::acceptNewState(std::vector<Vector>* uPrevious, std::vector<double>* rhoPrevious)
+{
+    check(xNew_, uNew_, rhoNew_);  // throws with the state still at the start of the step
+    if (uPrevious)
+    {
+        uPrevious->swap(f_.U);  // the level now current becomes the previous one
+        rhoPrevious->swap(f_.rho);
+    }
     f_.position.swap(xNew_);
     f_.U.swap(uNew_);
     f_.rho.swap(rhoNew_);
-    return report;
 }
 
 ParticleFields SPHSystem::fieldsForWrite() const

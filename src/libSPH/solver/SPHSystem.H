@@ -62,6 +62,10 @@ private:
     void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
     StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+    // Both schemes write the next state into xNew_, uNew_, rhoNew_ and then
+    // take it only once it is checked (Verlet also keeps the current level).
+    void resizeNewState();
+    void acceptNewState(std::vector<Vector>* uPrevious, std::vector<double>* rhoPrevious);
 
     SolverSettings settings_;
     ParticleFields f_;
