@@ -7,4 +7,6 @@ target_compile_definitions(testApplications PRIVATE
     SPH_BIN_DIR="${SPH_BIN_DIR}"
     SPH_TUTORIALS_DIR="${PROJECT_SOURCE_DIR}/tutorials")
 add_dependencies(testApplications sphParticles sphToVTK sphFoam)
-gtest_discover_tests(testApplications)
+# Two OpenMP threads, so the parallel loops run as in use; PROCESSORS tells
+# ctest -j not to oversubscribe the cores (spinning threads crawl then).
+gtest_discover_tests(testApplications PROPERTIES ENVIRONMENT OMP_NUM_THREADS=2 PROCESSORS 2)

@@ -15,4 +15,5 @@ target_link_libraries(testTools PRIVATE SPHtools GTest::gtest_main OpenMP::OpenM
 # applications.
 set_target_properties(testTools PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-gtest_discover_tests(testTools)
+# One thread each: ctest -j N runs N of these at once.
+gtest_discover_tests(testTools PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)

@@ -6,5 +6,9 @@ foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase)
     add_test(NAME tutorial_${name}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${PROJECT_SOURCE_DIR}/tutorials/${case}
                 ${CMAKE_CURRENT_BINARY_DIR}/${name})
-    set_tests_properties(tutorial_${name} PROPERTIES LABELS tutorial TIMEOUT 600)
+    # One OpenMP thread: ctest -j N then runs N threads on N cores. A CI run
+    # that let each tutorial take every core timed out (spinning OpenMP
+    # barriers on shared cores); the solver tests cover the threaded loops.
+    set_tests_properties(tutorial_${name} PROPERTIES LABELS tutorial TIMEOUT 600
+                         ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()

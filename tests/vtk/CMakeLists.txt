@@ -12,4 +12,5 @@ vtk_module_autoinit(TARGETS testVtk MODULES VTK::CommonCore VTK::CommonDataModel
 set_target_properties(testVtk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(testVtk PRIVATE SPH_TO_VTK_EXE="$<TARGET_FILE:sphToVTK>")
 add_dependencies(testVtk sphToVTK)  # the tests run the executable
-gtest_discover_tests(testVtk)
+# One thread each: ctest -j N runs N of these at once.
+gtest_discover_tests(testVtk PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)

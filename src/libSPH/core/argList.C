@@ -1,4 +1,5 @@
 #include "argList.H"
+#include "cpuQuota.H"
 #include "error.H"
 #include "fileOps.H"
 
@@ -107,6 +108,7 @@ bool ArgList::parse(int argc, char** argv)
     }
     // #include "<case>/..." and $FOAM_CASE in dictionaries resolve against it.
     ::setenv("FOAM_CASE", caseDir_.c_str(), 1);
+    threadNote_ = capThreadsAtCpuQuota();
     return true;
 }
 
@@ -183,7 +185,8 @@ void ArgList::printBanner(std::ostream& os) const
        << "Host   : " << host << '\n'
        << "PID    : " << ::getpid() << '\n'
        << "Case   : " << caseDir_ << '\n'
-       << "nThreads : " << omp_get_max_threads() << " (OpenMP)\n"
+       << "nThreads : " << omp_get_max_threads() << " (OpenMP"
+       << (threadNote_.empty() ? "" : ", " + threadNote_) << ")\n"
        << (dryRun() ? "Mode   : dry run (nothing is written)\n" : "")
        << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
        << std::right << std::endl;

@@ -63,6 +63,7 @@ private:
     std::string caseDir_;
     std::string caseName_ = ".";
     std::string commandLine_;
+    std::string threadNote_;  // why nThreads differs from OpenMP's default
 };
 
 // Runs body(args) after parsing; catches every error, prints it in the FOAM
