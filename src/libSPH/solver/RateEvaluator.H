@@ -28,6 +28,14 @@ public:
     virtual void wallState(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                            const PhaseTable& phases, const RateCoefficients& k, WallOutputs& out) const = 0;
 
+    // Variable smoothing length: the pilot density (eq. 17) of the fluid particles.
+    virtual void pilotDensity(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double h0,
+                              double* rhoHat) const = 0;
+
+    // Shifting: grad C (eq. 16) and div r of the fluid particles.
+    virtual void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
+                                  double hMax, Vector* gradC, double* divR) const = 0;
+
     // dv/dt (without body forces) and drho/dt of every particle.
     virtual void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                        const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const = 0;

@@ -5,6 +5,7 @@
 #include "ArtificialViscosity.H"
 #include "ContinuityTerm.H"
 #include "DensityDiffusionTerm.H"
+#include "DistributionPasses.H"
 #include "LaminarViscosity.H"
 #include "NoSlipWall.H"
 #include "ParticleKind.H"
@@ -78,6 +79,18 @@ public:
         {
             (void)cells, (void)x, (void)in, (void)phases, (void)k, (void)out;
         }
+    }
+
+    void pilotDensity(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double h0,
+                      double* rhoHat) const override
+    {
+        pilotDensityPass<K>(cells, x, in, h0, rhoHat);
+    }
+
+    void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
+                          Vector* gradC, double* divR) const override
+    {
+        shiftingGradientPass<K>(cells, x, in, hMax, gradC, divR);
     }
 
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

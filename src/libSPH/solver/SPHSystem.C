@@ -1,6 +1,8 @@
 #include "SPHSystem.H"
 #include "ParticleKind.H"
+#include "ParticleShifting.H"
 #include "TaitEquationOfState.H"
+#include "VariableSmoothingLength.H"
 #include "error.H"
 #include "numberFormat.H"
 
@@ -36,6 +38,10 @@ SPHSystem::SPHSystem(ParticleFields fields, const SolverSettings& settings)
                          + " ): generate the particles again with sphParticles");
     }
     hMax_ = *std::max_element(f_.h.begin(), f_.h.end());
+    if (settings_.variableSmoothingLength && !(settings_.h0 > 0))
+    {
+        throw FatalError("The variable smoothing length needs h0 > 0 (constant/domain), got " + formatScalar(settings_.h0));
+    }
     for (int i = 0; i < settings_.phases.n; ++i)
     {
         nuMax_ = std::max(nuMax_, settings_.phases[i].mu / settings_.phases[i].rho0);
@@ -84,7 +90,10 @@ SPHSystem::SPHSystem(ParticleFields fields, const SolverSettings& settings)
 
 double SPHSystem::searchRadius() const
 {
-    return evaluator_->support() * hMax_;
+    // h_var: the pilot density needs h0, and h may grow a little in a step;
+    // 5 % slack spares a second cell build in most steps.
+    return settings_.variableSmoothingLength ? 1.05 * evaluator_->support() * std::max(hMax_, settings_.h0)
+                                             : evaluator_->support() * hMax_;
 }
 
 void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho)
@@ -93,7 +102,8 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
     // Right after reorderByCell the cells already describe these positions.
     if (!(cellsMatchPositions_ && &x == &f_.position))
     {
-        cells_.build(x, searchRadius(), settings_.periodic, settings_.dimensions);
+        cellRadius_ = searchRadius();
+        cells_.build(x, cellRadius_, settings_.periodic, settings_.dimensions);
     }
     cellsMatchPositions_ = false;
     const PhaseTable& phases = settings_.phases;
@@ -212,7 +222,8 @@ double SPHSystem::stableDeltaT(const TimeStepLimits& limits, std::string* limite
 
 void SPHSystem::reorderByCell()
 {
-    cells_.build(f_.position, searchRadius(), settings_.periodic, settings_.dimensions);
+    cellRadius_ = searchRadius();
+    cells_.build(f_.position, cellRadius_, settings_.periodic, settings_.dimensions);
     if (!cells_.isIdentity())
     {
         f_.permute(cells_.sorted());
@@ -272,9 +283,90 @@ void SPHSystem::check(const std::vector<Vector>& x, const std::vector<Vector>& u
                      + " after the step. Reduce maxCo or deltaT, or check the set-up.");
 }
 
+static RateInputs geometryInputs(const ParticleFields& f)
+{
+    RateInputs in;
+    in.n = static_cast<int>(f.size());
+    in.x = f.position.data();
+    in.u = f.U.data();
+    in.rho = f.rho.data();
+    in.m = f.mass.data();
+    in.h = f.h.data();
+    in.phase = f.phase.data();
+    in.kind = f.kind.data();
+    return in;
+}
+
+static bool isFluid(int k) { return k == static_cast<int>(ParticleKind::fluid); }
+
+void SPHSystem::updateSmoothingLength()
+{
+    const int n = static_cast<int>(f_.size());
+    rhoHat_.resize(f_.size());
+    evaluator_->pilotDensity(cells_, f_.position, geometryInputs(f_), settings_.h0, rhoHat_.data());
+    double sumLog = 0;
+    long nFluid = 0;
+#pragma omp parallel for reduction(+ : sumLog, nFluid) schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        if (isFluid(f_.kind[static_cast<std::size_t>(i)]))
+        {
+            sumLog += std::log(rhoHat_[static_cast<std::size_t>(i)]);
+            ++nFluid;
+        }
+    }
+    if (nFluid == 0)
+    {
+        return;
+    }
+    const double logG = sumLog / static_cast<double>(nFluid);  // eq. 19
+    double hMax = 0;
+#pragma omp parallel for reduction(max : hMax) schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        const std::size_t s = static_cast<std::size_t>(i);
+        if (isFluid(f_.kind[s]))
+        {
+            f_.h[s] = bandwidthFactor(settings_.smoothingLengthCoeffs, rhoHat_[s], logG) * settings_.h0;  // eq. 20
+        }
+        hMax = std::max(hMax, f_.h[s]);
+    }
+    hMax_ = hMax;
+    if (evaluator_->support() * hMax_ > cellRadius_)
+    {
+        // The particles are in cell order already: the new build keeps it.
+        cellRadius_ = searchRadius();
+        cells_.build(f_.position, cellRadius_, settings_.periodic, settings_.dimensions);
+    }
+}
+
+void SPHSystem::shiftingGradient()
+{
+    gradC_.resize(f_.size());
+    divR_.resize(f_.size());
+    evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_, gradC_.data(), divR_.data());
+}
+
+Vector SPHSystem::shift(std::size_t s, double dt) const
+{
+    if (!settings_.shifting || !isFluid(f_.kind[s]))
+    {
+        return Vector();
+    }
+    return shiftingDisplacement(settings_.shiftingCoeffs, f_.h[s], mag(f_.U[s]), dt, gradC_[s], divR_[s]);
+}
+
 StepReport SPHSystem::step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)
 {
     reorderByCell();
+    if (settings_.variableSmoothingLength)
+    {
+        updateSmoothingLength();
+    }
+    if (settings_.shifting)
+    {
+        shiftingGradient();
+    }
     return settings_.timeScheme == TimeScheme::symplectic ? symplectic(limits, adjust) : verlet(index, limits, adjust);
 }
 
@@ -292,8 +384,6 @@ StepReport SPHSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::fu
     report.deltaT = std::min(dt, adjusted);
     return report;
 }
-
-static bool isFluid(int k) { return k == static_cast<int>(ParticleKind::fluid); }
 
 StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
 {
@@ -342,7 +432,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
             rhoNew_[s] = rhoHalf_[s];  // no-slip walls: the extrapolated density
         }
         uNew_[s] = fluid ? f_.U[s] + dt * ace_[s] : f_.U[s];
-        xNew_[s] = settings_.periodic.wrap(f_.position[s] + (0.5 * dt) * (f_.U[s] + uNew_[s]));
+        xNew_[s] = settings_.periodic.wrap(f_.position[s] + (0.5 * dt) * (f_.U[s] + uNew_[s]) + shift(s, dt));
     }
     acceptNewState(nullptr, nullptr);
     return report;
@@ -370,7 +460,7 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
         if (fluid)
         {
             uNew_[s] = (euler ? f_.U[s] : uPrev[s]) + (euler ? dt : 2 * dt) * ace_[s];
-            xNew_[s] = settings_.periodic.wrap(f_.position[s] + dt * f_.U[s] + (0.5 * dt * dt) * ace_[s]);
+            xNew_[s] = settings_.periodic.wrap(f_.position[s] + dt * f_.U[s] + (0.5 * dt * dt) * ace_[s] + shift(s, dt));  // eq. 15
         }
         else
         {

@@ -59,6 +59,12 @@ private:
     // Rates at the current state and the step they allow (both schemes start so).
     StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     void reorderByCell();
+    // Multiphase model, once per step on the sorted particles: h from the
+    // pilot density (eqs. 17-20), then grad C and div r for shifting.
+    void updateSmoothingLength();
+    void shiftingGradient();
+    // Eq. 15's extra term for particle s over a step dt (zero without shifting).
+    Vector shift(std::size_t s, double dt) const;
     void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
     StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
@@ -73,6 +79,7 @@ private:
     CellList cells_;
     bool cellsMatchPositions_ = false;  // cells_ built for f_.position as it is now
     double hMax_ = 0;
+    double cellRadius_ = 0;  // the radius cells_ was built for
     double nuMax_ = 0;
     Vector allowedMin_, allowedMax_;  // escape box in non-periodic directions
 
@@ -80,6 +87,9 @@ private:
     std::vector<double> p_, c_;
     std::vector<Vector> uViscous_, ace_;
     std::vector<double> arho_, sigma_;
+    // multiphase model scratch
+    std::vector<double> rhoHat_, divR_;
+    std::vector<Vector> gradC_;
     // scratch for the schemes
     std::vector<Vector> xHalf_, uHalf_, xNew_, uNew_;
     std::vector<double> rhoHalf_, rhoNew_;

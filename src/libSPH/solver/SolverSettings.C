@@ -45,6 +45,40 @@ static E choose(const Dictionary& d, const std::string& key, const std::vector<s
     return static_cast<E>(std::find(names.begin(), names.end(), w) - names.begin());
 }
 
+// shifting {...} and smoothingLength {...}; the free-surface threshold's
+// default needs the dimension, set once constant/domain is read.
+static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
+{
+    const auto positive = [](const double& v) { return v > 0; };
+    if (const Dictionary* d = schemes.findDict("shifting"))
+    {
+        s.shifting = d->getChoiceOrDefault("type", {"none", "fickian"}, "none") == "fickian";
+        if (s.shifting)
+        {
+            ShiftingCoefficients& k = s.shiftingCoeffs;
+            k.A = d->getCheckOrDefault<double>("coefficient", 2, positive, "positive (the paper's K = -2 is 2 here)");
+            k.maxDisplacement = d->getCheckOrDefault<double>("maxDisplacement", 0.1, positive, "positive, in units of h");
+            k.freeSurfaceThreshold = d->getCheckOrDefault<double>(
+                "freeSurfaceThreshold", -1, [](const double& v) { return v >= 0 && v <= 3; }, "between 0 and 3");
+        }
+    }
+    if (const Dictionary* d = schemes.findDict("smoothingLength"))
+    {
+        s.variableSmoothingLength = d->getChoiceOrDefault("type", {"constant", "variable"}, "constant") == "variable";
+        if (s.variableSmoothingLength)
+        {
+            SmoothingLengthCoefficients& c = s.smoothingLengthCoeffs;
+            c.k = d->getCheckOrDefault<double>("k", 1, positive, "positive");
+            c.epsilon = d->getCheckOrDefault<double>(
+                "epsilon", 0.1, [](const double& v) { return v >= 0 && v <= 1; }, "between 0 and 1");
+            c.lambdaMin = d->getCheckOrDefault<double>(
+                "lambdaMin", 0.5, [](const double& v) { return v > 0 && v <= 1; }, "in (0, 1]");
+            c.lambdaMax = d->getCheckOrDefault<double>(
+                "lambdaMax", 2, [](const double& v) { return v >= 1 && v <= 3; }, "in [1, 3]");
+        }
+    }
+}
+
 SolverSettings SolverSettings::read(const std::string& caseDir, const PhaseProperties& phaseProperties)
 {
     SolverSettings s;
@@ -87,6 +121,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     }
     const Dictionary& bnd = schemes.subDict("boundary");
     s.features.boundary = choose<BoundaryChoice>(bnd, "type", {"dynamic", "noSlip"}, "dynamic");
+    readDistributionModels(schemes, s);
     reportUnusedKeys(std::cout, schemes);
     reportUnusedKeys(std::cout, phaseProperties.dict());
 
@@ -99,6 +134,11 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     const Dictionary domain = Dictionary::read(domainPath);
     s.dimensions = domain.getCheck<int>("dimensions", [](const int& d) { return d == 2 || d == 3; }, "2 or 3");
     s.features.dim = s.dimensions;
+    if (s.shiftingCoeffs.freeSurfaceThreshold < 0)
+    {
+        // DualSPHysics' ShiftTFS values: div r is 2 (3) inside the fluid.
+        s.shiftingCoeffs.freeSurfaceThreshold = s.dimensions == 2 ? 1.5 : 2.75;
+    }
     s.dp = domain.get<double>("dp");
     s.h0 = domain.get<double>("h0");
     s.domainMin = domain.get<Vector>("min");
@@ -174,6 +214,28 @@ void SolverSettings::print(std::ostream& os) const
     }
     os << '\n'
        << "    boundary          " << boundaryName(features.boundary) << '\n'
+       << "    shifting          ";
+    if (shifting)
+    {
+        os << "fickian (eqs. 14-16), coefficient " << shiftingCoeffs.A << ", maxDisplacement "
+           << shiftingCoeffs.maxDisplacement << " h, freeSurfaceThreshold " << shiftingCoeffs.freeSurfaceThreshold;
+    }
+    else
+    {
+        os << "none";
+    }
+    os << "\n    smoothingLength   ";
+    if (variableSmoothingLength)
+    {
+        const SmoothingLengthCoefficients& c = smoothingLengthCoeffs;
+        os << "variable (eqs. 17-22), k " << c.k << ", epsilon " << c.epsilon << ", lambda in [" << c.lambdaMin
+           << ", " << c.lambdaMax << "]";
+    }
+    else
+    {
+        os << "constant";
+    }
+    os << '\n'
        << "Domain: " << dimensions << "-D, dp " << dp << ", h0 " << h0 << ", periodic in";
     const char* axes = "xyz";
     bool any = false;

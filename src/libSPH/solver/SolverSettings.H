@@ -6,7 +6,9 @@
 #include "Dictionary.H"
 #include "InteractionFeatures.H"
 #include "PhaseProperties.H"
+#include "ParticleShifting.H"
 #include "PhaseTable.H"
+#include "VariableSmoothingLength.H"
 
 #include <ostream>
 #include <string>
@@ -23,6 +25,12 @@ struct SolverSettings
     int verletCorrectorInterval = 40;
     double densityDiffusionDelta = 0;
     double artificialAlpha = 0;
+
+    // The multiphase model's particle-distribution terms (paper 2.2.3-2.2.4)
+    bool shifting = false;
+    ShiftingCoefficients shiftingCoeffs;
+    bool variableSmoothingLength = false;
+    SmoothingLengthCoefficients smoothingLengthCoeffs;
 
     Vector g;
     Vector bodyForce;

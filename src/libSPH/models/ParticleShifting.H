@@ -1,0 +1,57 @@
+#pragma once
+// Fickian particle shifting (paper eqs. 14-16; Xu et al. 2009, in the form
+// DualSPHysics uses, Skillen et al. 2013): particles move from high to low
+// particle concentration by
+//     delta r_i = -A h_i |v_i| dt grad C_i,   grad C_i = sum_j V_j grad_i W_ij,
+// added to the position update (eq. 15). The paper writes eq. 14 as
+// -K grad C with "K = -2": that is DualSPHysics' ShiftCoef = -2, which
+// multiplies h |v| dt grad C; here A = -K = 2 is the positive coefficient and
+// the sign is in the formula. Two guards, written down in doc/sphSchemes.md:
+//   - free surface: where the divergence of position, div r_i =
+//     -sum_j V_j r_ij . grad_i W_ij (= dimension inside the fluid), falls below
+//     a threshold the kernel is truncated and grad C points out of the fluid;
+//     such particles are not shifted (DualSPHysics' ShiftTFS criterion);
+//   - the displacement per step is bounded by maxDisplacement * h_i, so a
+//     fast particle in a sparse region cannot jump across the kernel.
+#include "Vector.H"
+
+namespace sph
+{
+
+// One neighbour's part of grad C_i (eq. 16): V_j grad_i W_ij.
+SPH_HD inline Vector concentrationGradientTerm(double Vj, const Vector& gradW)
+{
+    return Vj * gradW;
+}
+
+// One neighbour's part of div r_i: -V_j r_ij . grad_i W_ij.
+SPH_HD inline double positionDivergenceTerm(double Vj, const Vector& rij, const Vector& gradW)
+{
+    return -Vj * dot(rij, gradW);
+}
+
+struct ShiftingCoefficients
+{
+    double A = 2;                       // -K of eq. 14
+    double maxDisplacement = 0.1;       // in units of h
+    double freeSurfaceThreshold = 1.5;  // on div r (2-D; 2.75 in 3-D)
+};
+
+// Eq. 14: the shift of particle i over a step dt.
+SPH_HD inline Vector shiftingDisplacement(const ShiftingCoefficients& k, double hi, double speed, double dt,
+                                          const Vector& gradC, double divR)
+{
+    if (divR < k.freeSurfaceThreshold)
+    {
+        return Vector();
+    }
+    Vector dr = (-k.A * hi * speed * dt) * gradC;
+    const double len = mag(dr), bound = k.maxDisplacement * hi;
+    if (len > bound)
+    {
+        dr *= bound / len;
+    }
+    return dr;
+}
+
+} // namespace sph
