@@ -1,7 +1,8 @@
 # Each tutorial's short version as a regression test: it runs the real
 # applications and fails when the error against the exact solution exceeds
-# the tutorial's own bound.
-foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase)
+# the tutorial's own bound (the instability tutorials: both models reach the
+# end time and the instability grows).
+foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase multiphase/rayleighTaylor multiphase/kelvinHelmholtz)
     string(REPLACE "/" "_" name ${case})
     add_test(NAME tutorial_${name}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${PROJECT_SOURCE_DIR}/tutorials/${case}

@@ -1,0 +1,45 @@
+"""Interface-quality numbers shared by the instability analyses:
+    voids            points of a dp/2 grid inside the box, at least dp from
+                     its sides, farther than 1 dp from every particle (a
+                     lattice leaves at most 0.71 dp);
+    voidArea         their count times (dp/2)^2;
+    isolatedShare    particles all of whose (at least 3) neighbours within
+                     2 dp are of the other phase;
+    interfaceLength  unlike pairs closer than 1.5 dp, times dp/3 (a straight
+                     interface of a square lattice has 3 such pairs per dp)."""
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+def isolated(tree, x, phase, dp):
+    nbrs = tree.query_ball_point(x[:, :2], 2 * dp)
+    out = np.zeros(len(x), bool)
+    for i, js in enumerate(nbrs):
+        others = [j for j in js if j != i]
+        out[i] = len(others) >= 3 and all(phase[j] != phase[i] for j in others)
+    return out
+
+
+def measures(x, phase, dp, lo, hi, periodicX=None):
+    """The numbers above; 'keep'/'keepMask' mark the particles not isolated.
+    periodicX: the period along x, for boxes periodic in x."""
+    pts = x[:, :2].copy()
+    box = None
+    if periodicX:
+        pts[:, 0] = np.mod(pts[:, 0] - lo[0], periodicX)
+        # cKDTree's periodic box needs every coordinate inside it: y shifted and not wrapped
+        pts[:, 1] -= lo[1] - 10 * dp
+        box = [periodicX, (hi[1] - lo[1]) + 40 * dp]
+    tree = cKDTree(pts, boxsize=box)
+    iso = isolated(tree, pts, phase, dp)
+    gx, gy = np.meshgrid(np.arange(lo[0] + dp, hi[0] - dp / 2, dp / 2), np.arange(lo[1] + dp, hi[1] - dp / 2, dp / 2))
+    grid = np.column_stack([gx.ravel(), gy.ravel()])
+    if periodicX:
+        grid[:, 0] = np.mod(grid[:, 0] - lo[0], periodicX)
+        grid[:, 1] -= lo[1] - 10 * dp
+    dist, _ = tree.query(grid)
+    voids = int((dist > dp).sum())
+    pairs = tree.query_pairs(1.5 * dp, output_type="ndarray")
+    unlike = int((phase[pairs[:, 0]] != phase[pairs[:, 1]]).sum()) if len(pairs) else 0
+    return {"voids": voids, "voidArea": voids * (dp / 2) ** 2, "isolatedShare": float(iso.mean()),
+            "interfaceLength": unlike * dp / 3, "keep": ~iso, "keepMask": ~iso}

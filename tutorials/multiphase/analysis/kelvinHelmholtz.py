@@ -1,0 +1,201 @@
+#!/usr/bin/env python3
+"""Kelvin-Helmholtz analysis (paper section 3.4): for each run directory
+    - the amplitude of the lambda = 1/6 mode of v_y on the interface line
+      y = 0 (postProcessing/interface/<t>/y0_U.xy, every 40 steps) against
+      time; its exponential growth rate fitted where the mode grows between
+      2 and 8 times its smallest value before saturation;
+    - linear theory for a vortex sheet: sigma = k |v2 - v1| sqrt(rho1 rho2) /
+      (rho1 + rho2), and eq. 28, tau = (rho1 + rho2) lambda / (sqrt(rho1 rho2)
+      |v2 - v1|) = 2 pi / sigma: the measured onset time is 2 pi over the
+      measured rate;
+    - interface quality at the last time (../analysis/interfaceQuality.py)
+      and the mixing-layer width (heavy particles' highest minus light
+      particles' lowest, isolated ones left out);
+    - the cost (steps, wall time, time per step).
+Writes validation.csv, growth.csv and, unless --no-plot, growth.png and
+particles_dp<mm>_t<T>.png (standard beside multiphase).
+
+Usage: kelvinHelmholtz.py [--no-plot] [--check] caseDir runDir...
+--check exits 1 unless every run ended and its mode grew at least twofold
+(what the coarse test resolution, dp 10 mm, k h = 0.5, still shows)."""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import interfaceQuality  # noqa: E402
+import sphFields  # noqa: E402
+
+LAMBDA = 1.0 / 6
+K = 2 * math.pi / LAMBDA
+DV = 1.0                     # |v2 - v1|
+LO, HI = (-0.5, -0.25), (0.5, 0.25)
+
+
+def modeSeries(run):
+    base = os.path.join(run, "postProcessing", "interface")
+    out = []
+    if not os.path.isdir(base):
+        return np.array([]), np.array([])
+    for name in os.listdir(base):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        d = np.loadtxt(os.path.join(base, name, "y0_U.xy"))
+        x, vy = d[:, 0], d[:, 2]
+        a = 2.0 / len(x) * abs(np.sum(vy * np.exp(-1j * K * (x + 0.5))))
+        out.append((t, a))
+    out.sort()
+    return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+
+
+def fitGrowth(t, a):
+    """Rate of a ~ exp(sigma t) where a is between 2 and 8 times its minimum before its peak."""
+    if len(t) < 5:
+        return float("nan"), (float("nan"), float("nan"))
+    peak = int(np.argmax(a))
+    iMin = int(np.argmin(a[:peak + 1]))
+    sel = np.zeros(len(a), bool)
+    sel[iMin:peak + 1] = (a[iMin:peak + 1] >= 2 * a[iMin]) & (a[iMin:peak + 1] <= 8 * a[iMin])
+    # the first contiguous stretch only
+    idx = np.flatnonzero(sel)
+    if len(idx) < 3:
+        return float("nan"), (float("nan"), float("nan"))
+    stop = idx[0]
+    while stop + 1 < len(a) and sel[stop + 1]:
+        stop += 1
+    idx = np.arange(idx[0], stop + 1)
+    sigma = np.polyfit(t[idx], np.log(a[idx]), 1)[0]
+    return float(sigma), (float(t[idx[0]]), float(t[idx[-1]]))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--no-plot", action="store_true")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("case")
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+
+    rows, growthRows, series, failures = [], [], {}, []
+    for run in args.runs:
+        name = os.path.basename(run.rstrip("/"))
+        model = "multiphase" if name.startswith("multiphase") else "standard"
+        dp = sphFields.entry(os.path.join(run, "system", "runParameters"), "dp")
+        log = sphFields.solverLog(run)
+        ph = log["phases"]
+        r1, r2 = ph["light"]["rho0"], ph["heavy"]["rho0"]
+        sigmaTheory = K * DV * math.sqrt(r1 * r2) / (r1 + r2)
+        tauEq28 = (r1 + r2) * LAMBDA / (math.sqrt(r1 * r2) * DV)
+        t, a = modeSeries(run)
+        sigma, window = fitGrowth(t, a)
+        series[run] = (dp, model, t, a, sigma, window)
+        for ti, ai in zip(t, a):
+            growthRows.append({"run": name, "t": "%.5f" % ti, "vyModeAmplitude": "%.6g" % ai})
+        times = sphFields.timeDirs(run)
+        x, phase, _ = sphFields.fluidState(run, times[-1][1])
+        heavy = sphFields.phaseNames(os.path.join(run, times[-1][1], "phase")).index("heavy")
+        m = interfaceQuality.measures(x, phase, dp, LO, HI, periodicX=HI[0] - LO[0])
+        keep = m.pop("keep")
+        m.pop("keepMask")
+        yHeavyTop = x[keep & (phase == heavy), 1].max()
+        yLightBottom = x[keep & (phase != heavy), 1].min()
+        row = {"run": name, "model": model, "dp": dp, "particles": log["particles"], "endTime": times[-1][0],
+               "ended": log["ended"], "sigmaMeasured": "%.3f" % sigma, "sigmaTheory": "%.3f" % sigmaTheory,
+               "sigmaError": "%.4f" % (sigma / sigmaTheory - 1), "fitFrom": window[0], "fitTo": window[1],
+               "onsetMeasured": "%.4f" % (2 * math.pi / sigma) if sigma > 0 else "",
+               "onsetEq28": "%.4f" % tauEq28,
+               "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
+               "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"],
+               "interfaceLength": "%.4f" % m["interfaceLength"], "mixingWidth": "%.4f" % (yHeavyTop - yLightBottom),
+               "steps": log["steps"], "wallTime": log["wallTime"],
+               "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else ""}
+        rows.append(row)
+        if args.check:
+            if not log["ended"]:
+                failures.append("%s did not reach its end time" % run)
+            if len(a) == 0 or a.max() < 2 * a.min():
+                failures.append("%s: the v_y mode did not grow twofold" % run)
+
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
+    for r in rows:
+        print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
+    if not args.no_plot:
+        plot(args.case, series)
+    for f in failures:
+        print("FAILED: " + f)
+    return 1 if failures else 0
+
+
+def writeCsv(path, keys, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    os.replace(tmp, path)
+
+
+def savePng(fig, path):
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, path)
+
+
+def plot(case, series):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for run, (dp, model, t, a, sigma, window) in series.items():
+        line, = ax.semilogy(t, a, "-" if model == "multiphase" else "--", label="%s dp %.3g mm" % (model, dp * 1e3))
+        if sigma == sigma:
+            tt = np.linspace(window[0], window[1], 20)
+            i0 = int(np.argmin(abs(t - window[0])))
+            ax.semilogy(tt, a[i0] * np.exp(sigma * (tt - t[i0])), ":", color=line.get_color(),
+                        label="fit %.1f 1/s" % sigma)
+    r = next(iter(series.values()))
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("v_y mode amplitude on y = 0 [m/s]")
+    ax.set_title("Kelvin-Helmholtz, lambda = 1/6 (vortex-sheet theory: %.1f 1/s)" % (K * DV * math.sqrt(2e6) / 3000))
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    savePng(fig, os.path.join(case, "growth.png"))
+
+    byRes = {}
+    for run, s in series.items():
+        byRes.setdefault(s[0], {})[s[1]] = run
+    for dp, runs in sorted(byRes.items(), reverse=True):
+        models = [m for m in ("standard", "multiphase") if m in runs]
+        tEnd = min(sphFields.timeDirs(r)[-1][0] for r in runs.values())
+        for tWant in sorted({0.5 * tEnd, tEnd}):
+            fig, axes = plt.subplots(len(models), 1, figsize=(7, 2.2 * len(models) + 0.4), squeeze=False)
+            for ax, m in zip(axes[:, 0], models):
+                t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
+                x, phase, _ = sphFields.fluidState(runs[m], name)
+                ax.scatter(x[:, 0], x[:, 1], c=np.where(phase == 1, "#c0392b", "#2e86c1"), s=max(0.05, 1.5e3 * dp * dp),
+                           marker=".", linewidths=0)
+                ax.set_aspect("equal")
+                ax.set_xlim(LO[0], HI[0])
+                ax.set_ylim(LO[1], HI[1])
+                ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
+                ax.set_xticks([])
+                ax.set_yticks([])
+            fig.suptitle("dp = %.3g mm (red: heavy 2000, -0.5 m/s; blue: light 1000, +0.5 m/s)" % (dp * 1e3), fontsize=9)
+            fig.tight_layout()
+            savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,239 @@
+#!/usr/bin/env python3
+"""Rayleigh-Taylor analysis (paper section 3.3): for each run directory
+    - the spike tip (lowest heavy particle) and the bubble tip (highest light
+      particle) against time, particles isolated in the other phase left out,
+      beside the nonlinear bubble and spike speeds of Goncharov (2002);
+    - for the small-amplitude runs (A < 0.05 m), the amplitude of the
+      sin(2 pi x) mode of the interface, fitted to a0 cosh(n t) (a fluid at
+      rest first), against linear theory sqrt(A k g) with its viscous
+      correction sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8 (2-D);
+    - interface quality: voids (points of a dp/2 grid inside the tank farther
+      than 1 dp from every particle), the share of particles isolated inside
+      the other phase (every neighbour within 2 dp of the other phase), the
+      interface length (unlike pairs closer than 1.5 dp, times dp/3: 3 such
+      pairs per dp of a straight lattice interface), the mixing-layer width;
+    - the cost: steps, wall time, time per step and particle-steps per second.
+Writes validation.csv (one row per run), tips.csv (tips against time) and,
+unless --no-plot, tips.png, growth.png and particles_<res>_t<T>.png.
+
+Usage: rayleighTaylor.py [--no-plot] [--check] caseDir runDir...
+--check exits 1 unless every run ended, the spike fell and the bubble rose."""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import interfaceQuality  # noqa: E402
+import sphFields  # noqa: E402
+
+L, H, G, Y0 = 1.0, 2.0, 1.0, 1.0      # tank, |g|, mean interface height
+K = 2 * math.pi                        # wavenumber of sin(2 pi x)
+LINEAR_MAX = 0.3 / K                   # k a below 0.3: the linear regime
+
+
+def interfaceMeasures(x, phase, dp, heavy):
+    m = interfaceQuality.measures(x, phase, dp, (0.0, 0.0), (L, H))
+    h, l = m.pop("keep") & (phase == heavy), m["keepMask"] & (phase != heavy)
+    m.pop("keepMask")
+    m["ySpike"] = x[h, 1].min() if h.any() else float("nan")
+    m["yBubble"] = x[l, 1].max() if l.any() else float("nan")
+    m["mixingWidth"] = m["yBubble"] - m["ySpike"]
+    return m
+
+
+def modeAmplitude(x, phase, vol, dp, heavy):
+    """a of eta(x) = Y0 - a sin(2 pi x), eta from the heavy volume of each column."""
+    n = int(round(L / dp))
+    col = np.clip((x[:, 0] / dp).astype(int), 0, n - 1)
+    thick = np.bincount(col, weights=np.where(phase == heavy, vol, 0.0), minlength=n) / dp
+    eta = H - thick
+    xc = (np.arange(n) + 0.5) * dp
+    return -2.0 / n * np.sum((eta - eta.mean()) * np.sin(K * xc))
+
+
+def fitGrowth(t, a):
+    """n of a0 cosh(n t) over the linear regime, by least squares on a grid of n."""
+    t, a = np.asarray(t), np.asarray(a)
+    sel = a <= LINEAR_MAX
+    # the regime ends at the first time a leaves it
+    if not sel.all():
+        sel[np.argmin(sel):] = False
+    t, a = t[sel], a[sel]
+    if len(t) < 4:
+        return float("nan"), 0.0
+    a0 = a[0]
+    ns = np.linspace(0.05, 5, 4951)
+    err = [np.sum((np.log(a) - np.log(a0 * np.cosh(n * t))) ** 2) for n in ns]
+    return float(ns[int(np.argmin(err))]), float(t[-1])
+
+
+def runInfo(run):
+    dp = sphFields.entry(os.path.join(run, "system", "runParameters"), "dp")
+    A = sphFields.entry(os.path.join(run, "system", "runParameters"), "A")
+    model = "multiphase" if os.path.basename(run.rstrip("/")).startswith("multiphase") else "standard"
+    return dp, A, model
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--no-plot", action="store_true")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("case")
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+
+    rows, tipRows, series, failures = [], [], {}, []
+    for run in args.runs:
+        dp, A, model = runInfo(run)
+        log = sphFields.solverLog(run)
+        times = sphFields.timeDirs(run)
+        names = sphFields.phaseNames(os.path.join(run, times[0][1], "phase"))
+        heavy = names.index("heavy")
+        ts, tips, amps = [], [], []
+        for t, name in times:
+            x, phase, vol = sphFields.fluidState(run, name)
+            m = interfaceMeasures(x, phase, dp, heavy)
+            a = modeAmplitude(x, phase, vol, dp, heavy)
+            ts.append(t)
+            tips.append(m)
+            amps.append(a)
+            tipRows.append({"run": os.path.basename(run.rstrip("/")), "t": t, "ySpike": "%.5f" % m["ySpike"],
+                            "yBubble": "%.5f" % m["yBubble"], "modeAmplitude": "%.6f" % a,
+                            "voids": m["voids"], "isolatedShare": "%.5f" % m["isolatedShare"],
+                            "interfaceLength": "%.4f" % m["interfaceLength"]})
+        series[run] = (dp, A, model, np.array(ts), tips, np.array(amps))
+        last = tips[-1]
+        rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
+        At = (rhoH - rhoL) / (rhoH + rhoL)
+        row = {"run": os.path.basename(run.rstrip("/")), "model": model, "dp": dp, "A": A,
+               "particles": log["particles"], "endTime": ts[-1], "ended": log["ended"],
+               "ySpike": "%.4f" % last["ySpike"], "yBubble": "%.4f" % last["yBubble"],
+               "voids": last["voids"], "voidArea": "%.5f" % last["voidArea"],
+               "isolatedShare": "%.5f" % last["isolatedShare"], "interfaceLength": "%.4f" % last["interfaceLength"],
+               "mixingWidth": "%.4f" % last["mixingWidth"], "steps": log["steps"], "wallTime": log["wallTime"],
+               "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else "",
+               "particleStepsPerSecond": "%.4g" % (log["particles"] * log["steps"] / log["wallTime"])
+               if log["steps"] else ""}
+        # Goncharov 2002, 2-D: V = sqrt(2 A g / ((1 +- A) 3 k)) for bubble (+) and spike (-)
+        row["bubbleSpeedTheory"] = "%.4f" % math.sqrt(2 * At * G / ((1 + At) * 3 * K))
+        row["spikeSpeedTheory"] = "%.4f" % math.sqrt(2 * At * G / ((1 - At) * 3 * K))
+        ts_ = np.array(ts)
+        win = (ts_ >= 1.5) & (ts_ <= 3.0)
+        if A >= 0.05 and win.sum() >= 3:
+            yb = np.array([m["yBubble"] for m in tips])[win]
+            ys = np.array([m["ySpike"] for m in tips])[win]
+            row["bubbleSpeed"] = "%.4f" % np.polyfit(ts_[win], yb, 1)[0]
+            row["spikeSpeed"] = "%.4f" % -np.polyfit(ts_[win], ys, 1)[0]
+        if A < 0.05:
+            n, tEnd = fitGrowth(ts, amps)
+            ph = log["phases"]
+            cMean = 0.5 * (ph["light"]["c0"] + ph["heavy"]["c0"])
+            nu = ph["light"]["alpha"] * 1.3 * dp * cMean / 8
+            inviscid = math.sqrt(At * K * G)
+            viscous = math.sqrt(At * K * G + nu ** 2 * K ** 4) - nu * K ** 2
+            row.update({"growthRate": "%.4f" % n, "growthFitUntil": tEnd, "growthInviscid": "%.4f" % inviscid,
+                        "growthViscous": "%.4f" % viscous, "growthError": "%.4f" % (n / viscous - 1)})
+        rows.append(row)
+        if args.check:
+            if not log["ended"]:
+                failures.append("%s did not reach its end time" % run)
+            if not (tips[-1]["ySpike"] < tips[0]["ySpike"] - 0.05 and tips[-1]["yBubble"] > tips[0]["yBubble"] + 0.05):
+                failures.append("%s: the spike did not fall or the bubble did not rise by 0.05 m" % run)
+
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
+    for r in rows:
+        print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
+    if not args.no_plot:
+        plot(args.case, series)
+    for f in failures:
+        print("FAILED: " + f)
+    return 1 if failures else 0
+
+
+def writeCsv(path, keys, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    os.replace(tmp, path)
+
+
+def plot(case, series):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for run, (dp, A, model, ts, tips, amps) in series.items():
+        if A < 0.05:
+            continue
+        style = "-" if model == "multiphase" else "--"
+        lab = "%s dp %.3g mm" % (model, dp * 1e3)
+        ax.plot(ts, [m["yBubble"] for m in tips], style, label=lab + " bubble")
+        ax.plot(ts, [m["ySpike"] for m in tips], style, label=lab + " spike")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("tip height y [m]")
+    ax.set_title("Rayleigh-Taylor: bubble and spike tips")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    savePng(fig, os.path.join(case, "tips.png"))
+
+    lin = {r: s for r, s in series.items() if s[1] < 0.05}
+    if lin:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for run, (dp, A, model, ts, tips, amps) in lin.items():
+            ax.semilogy(ts, amps, "o", ms=3, label="%s dp %.3g mm" % (model, dp * 1e3))
+            n, _ = fitGrowth(ts, amps)
+            ax.semilogy(ts, amps[0] * np.cosh(n * ts), "-", lw=0.8, label="fit: n = %.3f 1/s" % n)
+        ax.axhline(LINEAR_MAX, color="grey", lw=0.5)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("sin(2 pi x) mode amplitude [m]")
+        ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        savePng(fig, os.path.join(case, "growth.png"))
+
+    # the particles at the paper's instant (t = 5 s) and midway, standard beside multiphase
+    byRes = {}
+    for run, s in series.items():
+        if s[1] >= 0.05:
+            byRes.setdefault(s[0], {})[s[2]] = run
+    for dp, runs in sorted(byRes.items(), reverse=True):
+        tEnd = min(sphFields.timeDirs(r)[-1][0] for r in runs.values())
+        for tWant in sorted({round(tEnd / 2, 6), tEnd}):
+            models = [m for m in ("standard", "multiphase") if m in runs]
+            fig, axes = plt.subplots(1, len(models), figsize=(3.2 * len(models), 5.6), squeeze=False)
+            for ax, m in zip(axes[0], models):
+                t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
+                x, phase, _ = sphFields.fluidState(runs[m], name)
+                ax.scatter(x[:, 0], x[:, 1], c=np.where(phase == 1, "#c0392b", "#2e86c1"), s=max(0.05, 2e3 * dp * dp),
+                           marker=".", linewidths=0)
+                ax.set_aspect("equal")
+                ax.set_xlim(0, L)
+                ax.set_ylim(0, H)
+                ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
+                ax.set_xticks([])
+                ax.set_yticks([])
+            fig.suptitle("dp = %.3g mm (red: heavy 1800, blue: light 1000)" % (dp * 1e3), fontsize=9)
+            fig.tight_layout()
+            savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
+
+
+def savePng(fig, path):
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, path)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,104 @@
+"""Reads sphFoam cases: particle fields (ascii or binary field files), the
+time directories, system/runParameters-style entries and the solver log.
+Only numpy; the format is doc/fieldFiles.md."""
+import os
+import re
+
+import numpy as np
+
+_CLASS_SHAPE = {"scalarField": (np.float64, 1), "vectorField": (np.float64, 3), "labelField": (np.int32, 1)}
+
+
+def _header(text):
+    m = re.search(r"FoamFile\s*\{(.*?)\}", text, re.S)
+    if not m:
+        raise ValueError("no FoamFile header")
+    return m.group(1), m.end()
+
+
+def readField(path):
+    """The values of one field file as a numpy array (N or N x 3)."""
+    with open(path, "rb") as fh:
+        raw = fh.read()
+    head = raw[:4096].decode("latin-1")
+    block, end = _header(head)
+    cls = re.search(r"\bclass\s+(\w+)\s*;", block).group(1)
+    fmt = re.search(r"\bformat\s+(\w+)\s*;", block).group(1)
+    dtype, width = _CLASS_SHAPE[cls]
+    # after the header and the banner comment line: the count, then '('
+    m = re.compile(rb"\n\s*(\d+)\s*\n\(").search(raw, end)
+    if not m:
+        raise ValueError("%s: no list found" % path)
+    n = int(m.group(1))
+    start = m.end()
+    if fmt == "binary":
+        count = n * width
+        data = np.frombuffer(raw, dtype=dtype, count=count, offset=start)
+    else:
+        body = raw[start:raw.index(b")\n\n", start) if width == 1 else raw.index(b"\n)", start)]
+        text = body.decode("ascii").replace("(", " ").replace(")", " ")
+        data = np.array(text.split(), dtype=dtype)
+    return data.reshape(n, width) if width == 3 else data
+
+
+def phaseNames(path):
+    """phaseNames (a b ...) from the header of a phase field file."""
+    with open(path, "rb") as fh:
+        head = fh.read(4096).decode("latin-1")
+    m = re.search(r"phaseNames\s*\(([^)]*)\)", head)
+    return m.group(1).split() if m else []
+
+
+def timeDirs(case):
+    """(time, name) of the case's time directories, sorted by time."""
+    out = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case, name, "position")):
+            out.append((t, name))
+    return sorted(out)
+
+
+def entry(path, key):
+    """The first number of 'key value;' in a dictionary file."""
+    with open(path) as fh:
+        for line in fh:
+            m = re.match(r"\s*%s\s+([-+0-9.eE]+)\s*;" % re.escape(key), line)
+            if m:
+                return float(m.group(1))
+    raise KeyError("%s: no entry '%s'" % (path, key))
+
+
+def solverLog(case):
+    """Steps, particles, wall time and phase constants from log.sphFoam."""
+    info = {"steps": None, "particles": None, "ended": False, "phases": {}, "wallTime": None}
+    path = os.path.join(case, "log.sphFoam")
+    if not os.path.isfile(path):
+        return info
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    for line in lines:
+        m = re.match(r"\s*Steps:\s*(\d+),\s*particles:\s*(\d+),\s*wall time [^(]*\(([0-9.]+) s\)", line)
+        if m:
+            info["steps"], info["particles"], info["wallTime"] = int(m.group(1)), int(m.group(2)), float(m.group(3))
+        m = re.match(r"\s+(\w+): rho0 ([0-9.eE+-]+), c0 ([0-9.eE+-]+), gamma ([0-9.eE+-]+), B ([0-9.eE+-]+), "
+                     r"mu ([0-9.eE+-]+), alpha ([0-9.eE+-]+)", line)
+        if m:
+            info["phases"][m.group(1)] = {"rho0": float(m.group(2)), "c0": float(m.group(3)),
+                                          "alpha": float(m.group(7))}
+    info["ended"] = bool(lines) and lines[-1].strip() == "End"
+    return info
+
+
+def fluidState(case, name):
+    """Positions, phase index and volume (m/rho) of the fluid particles at one time."""
+    d = os.path.join(case, name)
+    x = readField(os.path.join(d, "position"))
+    phase = readField(os.path.join(d, "phase"))
+    kind = readField(os.path.join(d, "kind"))
+    vol = readField(os.path.join(d, "mass")) / readField(os.path.join(d, "rho"))
+    fluid = kind == 0
+    return x[fluid], phase[fluid], vol[fluid]
