@@ -6,7 +6,13 @@
     isolatedShare    particles all of whose (at least 3) neighbours within
                      2 dp are of the other phase;
     interfaceLength  unlike pairs closer than 1.5 dp, times dp/3 (a straight
-                     interface of a square lattice has 3 such pairs per dp)."""
+                     interface of a square lattice has 3 such pairs per dp);
+    gapRatio         over the particles with a particle of the other phase
+                     within 2 dp: the mean distance to the nearest one of the
+                     other phase over the mean distance to the nearest one of
+                     their own (1.155 on the initial lattice at a sine
+                     interface; larger where the phases stand apart, the
+                     interface gap of standard SPH)."""
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -41,5 +47,27 @@ def measures(x, phase, dp, lo, hi, periodicX=None):
     voids = int((dist > dp).sum())
     pairs = tree.query_pairs(1.5 * dp, output_type="ndarray")
     unlike = int((phase[pairs[:, 0]] != phase[pairs[:, 1]]).sum()) if len(pairs) else 0
-    return {"voids": voids, "voidArea": voids * (dp / 2) ** 2, "isolatedShare": float(iso.mean()),
+    near = np.empty(len(pts))
+    nearOther = np.full(len(pts), np.inf)
+    for k in np.unique(phase):
+        m = phase == k
+        if m.sum() > 1:
+            d, _ = cKDTree(pts[m], boxsize=box).query(pts[m], k=2)
+            near[m] = d[:, 1]
+        if (~m).any():
+            d, _ = cKDTree(pts[~m], boxsize=box).query(pts[m], k=1)
+            nearOther[m] = d
+    atInterface = nearOther < 2 * dp
+    gapRatio = float(nearOther[atInterface].mean() / near[atInterface].mean()) if atInterface.any() else float("nan")
+    return {"voids": voids, "gapRatio": gapRatio, "voidArea": voids * (dp / 2) ** 2, "isolatedShare": float(iso.mean()),
             "interfaceLength": unlike * dp / 3, "keep": ~iso, "keepMask": ~iso}
+
+
+def scatterParticles(fig, ax, x, heavy, dp):
+    """Particles as squares of side dp (red heavy, blue light) in an axes
+    whose limits and aspect are already set."""
+    fig.canvas.draw()
+    bbox = ax.get_window_extent().transformed(fig.dpi_scale_trans.inverted())
+    x0, x1 = ax.get_xlim()
+    side = 1.1 * dp / (x1 - x0) * bbox.width * 72  # points; 10 % overlap hides the hairlines
+    ax.scatter(x[:, 0], x[:, 1], c=np.where(heavy, "#c0392b", "#2e86c1"), s=side * side, marker="s", linewidths=0)

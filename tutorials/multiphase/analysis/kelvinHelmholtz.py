@@ -111,7 +111,7 @@ def main():
                "onsetMeasured": "%.4f" % (2 * math.pi / sigma) if sigma > 0 else "",
                "onsetEq28": "%.4f" % tauEq28,
                "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
-               "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"],
+               "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                "interfaceLength": "%.4f" % m["interfaceLength"], "mixingWidth": "%.4f" % (yHeavyTop - yLightBottom),
                "steps": log["steps"], "wallTime": log["wallTime"],
                "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else ""}
@@ -184,11 +184,10 @@ def plot(case, series):
             for ax, m in zip(axes[:, 0], models):
                 t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
                 x, phase, _ = sphFields.fluidState(runs[m], name)
-                ax.scatter(x[:, 0], x[:, 1], c=np.where(phase == 1, "#c0392b", "#2e86c1"), s=max(0.05, 1.5e3 * dp * dp),
-                           marker=".", linewidths=0)
                 ax.set_aspect("equal")
                 ax.set_xlim(LO[0], HI[0])
                 ax.set_ylim(LO[1], HI[1])
+                interfaceQuality.scatterParticles(fig, ax, x, phase == 1, dp)
                 ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
                 ax.set_xticks([])
                 ax.set_yticks([])

@@ -103,7 +103,7 @@ def main():
             amps.append(a)
             tipRows.append({"run": os.path.basename(run.rstrip("/")), "t": t, "ySpike": "%.5f" % m["ySpike"],
                             "yBubble": "%.5f" % m["yBubble"], "modeAmplitude": "%.6f" % a,
-                            "voids": m["voids"], "isolatedShare": "%.5f" % m["isolatedShare"],
+                            "voids": m["voids"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                             "interfaceLength": "%.4f" % m["interfaceLength"]})
         series[run] = (dp, A, model, np.array(ts), tips, np.array(amps))
         last = tips[-1]
@@ -113,7 +113,7 @@ def main():
                "particles": log["particles"], "endTime": ts[-1], "ended": log["ended"],
                "ySpike": "%.4f" % last["ySpike"], "yBubble": "%.4f" % last["yBubble"],
                "voids": last["voids"], "voidArea": "%.5f" % last["voidArea"],
-               "isolatedShare": "%.5f" % last["isolatedShare"], "interfaceLength": "%.4f" % last["interfaceLength"],
+               "isolatedShare": "%.5f" % last["isolatedShare"], "gapRatio": "%.4f" % last["gapRatio"], "interfaceLength": "%.4f" % last["interfaceLength"],
                "mixingWidth": "%.4f" % last["mixingWidth"], "steps": log["steps"], "wallTime": log["wallTime"],
                "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else "",
                "particleStepsPerSecond": "%.4g" % (log["particles"] * log["steps"] / log["wallTime"])
@@ -216,11 +216,10 @@ def plot(case, series):
             for ax, m in zip(axes[0], models):
                 t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
                 x, phase, _ = sphFields.fluidState(runs[m], name)
-                ax.scatter(x[:, 0], x[:, 1], c=np.where(phase == 1, "#c0392b", "#2e86c1"), s=max(0.05, 2e3 * dp * dp),
-                           marker=".", linewidths=0)
                 ax.set_aspect("equal")
                 ax.set_xlim(0, L)
                 ax.set_ylim(0, H)
+                interfaceQuality.scatterParticles(fig, ax, x, phase == 1, dp)
                 ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
                 ax.set_xticks([])
                 ax.set_yticks([])
