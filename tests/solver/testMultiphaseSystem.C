@@ -5,6 +5,7 @@
 #include "ParticleKind.H"
 #include "SPHSystem.H"
 #include "TaitEquationOfState.H"
+#include "solverTestHelpers.H"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,8 @@
 #include <random>
 
 using namespace sph;
+using sph::testing::maxFluidSpeed;
+using sph::testing::run;
 
 namespace
 {
@@ -66,31 +69,6 @@ ParticleFields stratifiedTank(const SolverSettings& s, double dp, double W, doub
                      static_cast<int>(wall ? ParticleKind::wall : ParticleKind::fluid));
         }
     return f;
-}
-
-double maxFluidSpeed(const ParticleFields& f)
-{
-    double u = 0;
-    for (std::size_t i = 0; i < f.size(); ++i)
-    {
-        if (f.kind[i] == static_cast<int>(ParticleKind::fluid))
-        {
-            u = std::max(u, mag(f.U[i]));
-        }
-    }
-    return u;
-}
-
-void run(SPHSystem& sys, double endTime)
-{
-    TimeStepLimits limits;
-    limits.maxCo = 0.2;
-    double t = 0;
-    long n = 0;
-    while (t < endTime)
-    {
-        t += sys.step(++n, limits, [](double dt) { return dt; }).deltaT;
-    }
 }
 
 } // namespace

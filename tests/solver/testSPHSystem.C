@@ -4,6 +4,7 @@
 #include "ParticleKind.H"
 #include "SPHSystem.H"
 #include "TaitEquationOfState.H"
+#include "solverTestHelpers.H"
 #include "error.H"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,8 @@
 #include <random>
 
 using namespace sph;
+using sph::testing::maxFluidSpeed;
+using sph::testing::run;
 
 namespace
 {
@@ -72,36 +75,6 @@ ParticleFields twoLayerTank(const SolverSettings& s, double dp, double W, double
         }
     }
     return f;
-}
-
-double maxFluidSpeed(const ParticleFields& f)
-{
-    double u = 0;
-    for (std::size_t i = 0; i < f.size(); ++i)
-    {
-        if (f.kind[i] == static_cast<int>(ParticleKind::fluid))
-        {
-            u = std::max(u, mag(f.U[i]));
-        }
-    }
-    return u;
-}
-
-double run(SPHSystem& sys, double endTime, long* steps = nullptr)
-{
-    TimeStepLimits limits;
-    limits.maxCo = 0.2;
-    double t = 0;
-    long n = 0;
-    while (t < endTime)
-    {
-        t += sys.step(++n, limits, [](double dt) { return dt; }).deltaT;
-    }
-    if (steps)
-    {
-        *steps = n;
-    }
-    return t;
 }
 
 } // namespace

@@ -19,7 +19,6 @@ Usage: kelvinHelmholtz.py [--no-plot] [--check] caseDir runDir...
 --check exits 1 unless every run ended and its mode grew at least twofold
 (what the coarse test resolution, dp 10 mm, k h = 0.5, still shows)."""
 import argparse
-import csv
 import math
 import os
 import sys
@@ -125,8 +124,8 @@ def main():
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]
-    writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
-    writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
+    sphFields.writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
     for r in rows:
         print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
     if not args.no_plot:
@@ -134,22 +133,6 @@ def main():
     for f in failures:
         print("FAILED: " + f)
     return 1 if failures else 0
-
-
-def writeCsv(path, keys, rows):
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
-    os.replace(tmp, path)
-
-
-def savePng(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, path)
 
 
 def plot(case, series):
@@ -171,7 +154,7 @@ def plot(case, series):
     ax.set_title("Kelvin-Helmholtz, lambda = 1/6 (vortex-sheet theory: %.1f 1/s)" % (K * DV * math.sqrt(2e6) / 3000))
     ax.legend(fontsize=7)
     fig.tight_layout()
-    savePng(fig, os.path.join(case, "growth.png"))
+    sphFields.savePng(fig, os.path.join(case, "growth.png"))
 
     byRes = {}
     for run, s in series.items():
@@ -193,7 +176,7 @@ def plot(case, series):
                 ax.set_yticks([])
             fig.suptitle("dp = %.3g mm (red: heavy 2000, -0.5 m/s; blue: light 1000, +0.5 m/s)" % (dp * 1e3), fontsize=9)
             fig.tight_layout()
-            savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
+            sphFields.savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
 
 
 if __name__ == "__main__":

@@ -19,7 +19,6 @@ unless --no-plot, tips.png, growth.png and particles_<res>_t<T>.png.
 Usage: rayleighTaylor.py [--no-plot] [--check] caseDir runDir...
 --check exits 1 unless every run ended, the spike fell and the bubble rose."""
 import argparse
-import csv
 import math
 import os
 import sys
@@ -147,8 +146,8 @@ def main():
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]
-    writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
-    writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
+    sphFields.writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    sphFields.writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
     for r in rows:
         print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
     if not args.no_plot:
@@ -156,16 +155,6 @@ def main():
     for f in failures:
         print("FAILED: " + f)
     return 1 if failures else 0
-
-
-def writeCsv(path, keys, rows):
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
-    os.replace(tmp, path)
 
 
 def plot(case, series):
@@ -186,7 +175,7 @@ def plot(case, series):
     ax.set_title("Rayleigh-Taylor: bubble and spike tips")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    savePng(fig, os.path.join(case, "tips.png"))
+    sphFields.savePng(fig, os.path.join(case, "tips.png"))
 
     lin = {r: s for r, s in series.items() if s[1] < 0.05}
     if lin:
@@ -201,7 +190,7 @@ def plot(case, series):
         ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth")
         ax.legend(fontsize=7)
         fig.tight_layout()
-        savePng(fig, os.path.join(case, "growth.png"))
+        sphFields.savePng(fig, os.path.join(case, "growth.png"))
 
     # the particles at the paper's instant (t = 5 s) and midway, standard beside multiphase
     byRes = {}
@@ -225,13 +214,7 @@ def plot(case, series):
                 ax.set_yticks([])
             fig.suptitle("dp = %.3g mm (red: heavy 1800, blue: light 1000)" % (dp * 1e3), fontsize=9)
             fig.tight_layout()
-            savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
-
-
-def savePng(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, path)
+            sphFields.savePng(fig, os.path.join(case, "particles_dp%.3gmm_t%g.png" % (dp * 1e3, tWant)))
 
 
 if __name__ == "__main__":

@@ -102,3 +102,22 @@ def fluidState(case, name):
     vol = readField(os.path.join(d, "mass")) / readField(os.path.join(d, "rho"))
     fluid = kind == 0
     return x[fluid], phase[fluid], vol[fluid]
+
+
+def writeCsv(path, keys, rows):
+    """rows (dicts) as CSV, written atomically (temporary file, then rename)."""
+    import csv
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    os.replace(tmp, path)
+
+
+def savePng(fig, path):
+    """A matplotlib figure as PNG, written atomically."""
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, path)

@@ -1,0 +1,43 @@
+#pragma once
+// What the short solver runs of tests/solver share: running a system for a
+// while at maxCo 0.2, and the largest fluid speed.
+#include "ParticleKind.H"
+#include "SPHSystem.H"
+
+#include <algorithm>
+
+namespace sph::testing
+{
+
+inline double maxFluidSpeed(const ParticleFields& f)
+{
+    double u = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+        if (f.kind[i] == static_cast<int>(ParticleKind::fluid))
+        {
+            u = std::max(u, mag(f.U[i]));
+        }
+    }
+    return u;
+}
+
+// Steps until at least endTime has passed; returns the time reached.
+inline double run(SPHSystem& sys, double endTime, long* steps = nullptr)
+{
+    TimeStepLimits limits;
+    limits.maxCo = 0.2;
+    double t = 0;
+    long n = 0;
+    while (t < endTime)
+    {
+        t += sys.step(++n, limits, [](double dt) { return dt; }).deltaT;
+    }
+    if (steps)
+    {
+        *steps = n;
+    }
+    return t;
+}
+
+} // namespace sph::testing
