@@ -5,6 +5,7 @@
 #include "SPHSystem.H"
 
 #include <algorithm>
+#include <utility>
 
 namespace sph::testing
 {
@@ -20,6 +21,19 @@ inline double maxFluidSpeed(const ParticleFields& f)
         }
     }
     return u;
+}
+
+// Total momentum, and the sum of |m u| as its scale.
+inline std::pair<Vector, double> momentumAndScale(const ParticleFields& f)
+{
+    Vector P;
+    double scale = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+        P += f.mass[i] * f.U[i];
+        scale += f.mass[i] * mag(f.U[i]);
+    }
+    return {P, scale};
 }
 
 // Steps until at least endTime has passed; returns the time reached.

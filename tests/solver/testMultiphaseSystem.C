@@ -104,19 +104,9 @@ TEST_P(MultiphaseMomentum, isConservedInAPeriodicBox)
                      s.phases[ph].rho0 * dp * dp, s.h0, ph, 0);
         }
     SPHSystem sys(f, s);
-    Vector before;
-    double scale = 0;
-    for (std::size_t i = 0; i < sys.size(); ++i)
-    {
-        before += sys.fields().mass[i] * sys.fields().U[i];
-        scale += sys.fields().mass[i] * mag(sys.fields().U[i]);
-    }
+    const auto [before, scale] = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.05);
-    Vector after;
-    for (std::size_t i = 0; i < sys.size(); ++i)
-    {
-        after += sys.fields().mass[i] * sys.fields().U[i];
-    }
+    const Vector after = sph::testing::momentumAndScale(sys.fields()).first;
     // h_ij = (h_i + h_j)/2 keeps each pair force antisymmetric; shifting moves
     // positions only.
     EXPECT_NEAR(after.x, before.x, 1e-12 * scale);

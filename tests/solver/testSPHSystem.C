@@ -146,19 +146,9 @@ TEST_P(PeriodicMomentum, isConservedWithoutWalls)
                      s.phases[ph].rho0 * dp * dp, 1.3 * dp, ph, 0);
         }
     SPHSystem sys(f, s);
-    auto momentum = [&] {
-        Vector P;
-        double scale = 0;
-        for (std::size_t i = 0; i < sys.size(); ++i)
-        {
-            P += sys.fields().mass[i] * sys.fields().U[i];
-            scale += sys.fields().mass[i] * mag(sys.fields().U[i]);
-        }
-        return std::make_pair(P, scale);
-    };
-    const auto before = momentum();
+    const auto before = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.05);
-    const auto after = momentum();
+    const auto after = sph::testing::momentumAndScale(sys.fields());
     EXPECT_NEAR(after.first.x, before.first.x, 1e-12 * before.second);
     EXPECT_NEAR(after.first.y, before.first.y, 1e-12 * before.second);
 }
@@ -271,19 +261,9 @@ TEST(SPHSystem3D, momentumIsConservedInAPeriodicBox)
                          1000 * dp * dp * dp, 1.3 * dp, 0, 0);
             }
     SPHSystem sys(f, s);
-    Vector before;
-    double scale = 0;
-    for (std::size_t i = 0; i < sys.size(); ++i)
-    {
-        before += sys.fields().mass[i] * sys.fields().U[i];
-        scale += sys.fields().mass[i] * mag(sys.fields().U[i]);
-    }
+    const auto [before, scale] = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.02);
-    Vector after;
-    for (std::size_t i = 0; i < sys.size(); ++i)
-    {
-        after += sys.fields().mass[i] * sys.fields().U[i];
-    }
+    const Vector after = sph::testing::momentumAndScale(sys.fields()).first;
     for (int a = 0; a < 3; ++a)
     {
         EXPECT_NEAR(after[a], before[a], 1e-12 * scale) << "component " << a;

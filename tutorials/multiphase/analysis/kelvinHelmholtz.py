@@ -121,13 +121,8 @@ def main():
             if len(a) == 0 or a.max() < 2 * a.min():
                 failures.append("%s: the v_y mode did not grow twofold" % run)
 
-    keys = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    sphFields.writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    sphFields.writeValidation(args.case, rows)
     sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
-    for r in rows:
-        print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
     if not args.no_plot:
         plot(args.case, series)
     for f in failures:

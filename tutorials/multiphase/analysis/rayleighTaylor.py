@@ -143,13 +143,8 @@ def main():
             if not (tips[-1]["ySpike"] < tips[0]["ySpike"] - 0.05 and tips[-1]["yBubble"] > tips[0]["yBubble"] + 0.05):
                 failures.append("%s: the spike did not fall or the bubble did not rise by 0.05 m" % run)
 
-    keys = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    sphFields.writeCsv(os.path.join(args.case, "validation.csv"), keys, rows)
+    sphFields.writeValidation(args.case, rows)
     sphFields.writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
-    for r in rows:
-        print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
     if not args.no_plot:
         plot(args.case, series)
     for f in failures:

@@ -121,3 +121,15 @@ def savePng(fig, path):
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=130)
     os.replace(tmp, path)
+
+
+def writeValidation(case, rows):
+    """validation.csv with the union of the rows' keys (in first-seen order),
+    and each row printed on one line; returns the keys."""
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    writeCsv(os.path.join(case, "validation.csv"), keys, rows)
+    for r in rows:
+        print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
+    return keys
