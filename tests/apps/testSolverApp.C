@@ -43,7 +43,7 @@ const std::string bin = SPH_BIN_DIR;
 // A small two-layer channel: periodic in x, no-slip walls, body force.
 class SolverCaseTest : public ::testing::Test
 {
-protected:
+public:  // the helpers below drive the fixture
     fs::path dir;
 
     void SetUp() override
@@ -103,8 +103,11 @@ protected:
 
 } // namespace
 
-TEST_F(SolverCaseTest, restartEqualsAnUninterruptedRun)
+// Runs the case to 0.02 s in one go (in a copy) and in two runs with a
+// restart at 0.01 s, and compares the two states at 0.02 s.
+static void expectRestartEqualsUninterrupted(SolverCaseTest& t)
 {
+    const fs::path& dir = t.dir;
     // Uninterrupted to 0.02 s, in a copy.
     const fs::path whole = dir.string() + "_whole";
     fs::remove_all(whole);
@@ -113,11 +116,11 @@ TEST_F(SolverCaseTest, restartEqualsAnUninterruptedRun)
     ASSERT_EQ(r.status, 0) << r.output;
 
     // Stopped at 0.01 s, then restarted from the latest time to 0.02 s.
-    write("system/controlDict", controlDict(0.01, 0.01));
-    r = run("sphFoam");
+    t.write("system/controlDict", SolverCaseTest::controlDict(0.01, 0.01));
+    r = t.run("sphFoam");
     ASSERT_EQ(r.status, 0) << r.output;
-    write("system/controlDict", controlDict(0.02, 0.01));
-    r = run("sphFoam");
+    t.write("system/controlDict", SolverCaseTest::controlDict(0.02, 0.01));
+    r = t.run("sphFoam");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("Reading particle fields from " + dir.string() + "/0.01"), std::string::npos) << r.output;
 
@@ -150,6 +153,21 @@ TEST_F(SolverCaseTest, restartEqualsAnUninterruptedRun)
     EXPECT_EQ(ta.get<long>("index"), tb.get<long>("index"));
     EXPECT_EQ(ta.get<double>("value"), tb.get<double>("value"));
     fs::remove_all(whole);
+}
+
+TEST_F(SolverCaseTest, restartEqualsAnUninterruptedRun)
+{
+    expectRestartEqualsUninterrupted(*this);
+}
+
+// h (from the positions at a step's start) and the shift are functions of
+// the written state, so the multiphase model restarts exactly too.
+TEST_F(SolverCaseTest, restartWithShiftingAndVariableHEqualsAnUninterruptedRun)
+{
+    write("system/sphSchemes", schemes() + "shifting { type fickian; }\nsmoothingLength { type variable; epsilon 0.3; }\n");
+    expectRestartEqualsUninterrupted(*this);
+    const auto h = sph::readField<double>((dir / "0.02" / "h").string());
+    EXPECT_GT(*std::max_element(h.begin(), h.end()), *std::min_element(h.begin(), h.end()) * 1.01) << "h did not vary";
 }
 
 TEST_F(SolverCaseTest, malformedSchemesLeaveResultsUntouched)
