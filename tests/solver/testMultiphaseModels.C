@@ -249,3 +249,31 @@ TEST(VariableSmoothingLength, twoPhasesGetTheirOwnLengthsAndKeepTheGeometricMean
     EXPECT_LT(lambdaHeavy, 1.0);
     EXPECT_GT(lambdaLight, 1.0);
 }
+
+TEST(ParticleShifting, tangentialAtAnInterfaceRemovesTheNormalPart)
+{
+    ShiftingCoefficients k;
+    k.tangentialAtInterface = true;
+    const Vector gradC(3, -4, 0), normal(0, 2, 0);  // interface normal along y
+    const Vector dr = shiftingDisplacement(k, 0.013, 0.5, 1e-4, gradC, 2.0, normal);
+    EXPECT_NEAR(dr.x, -3.9e-6, 1e-18);
+    EXPECT_NEAR(dr.y, 0.0, 1e-20);
+    // away from an interface (no normal) the shift is whole
+    EXPECT_NEAR(shiftingDisplacement(k, 0.013, 0.5, 1e-4, gradC, 2.0).y, 5.2e-6, 1e-18);
+}
+
+TEST(ParticleShifting, interfaceNormalPointsToTheOtherPhase)
+{
+    Lattice L(12, 0.01);
+    for (int j = 0; j < L.n / 2; ++j)
+        for (int i = 0; i < L.n; ++i)
+            L.phase[L.at(i, j)] = 1;
+    const RateInputs in = L.inputs();
+    std::vector<Vector> gradC(L.x.size()), normal(L.x.size());
+    std::vector<double> divR(L.x.size());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, gradC.data(), divR.data(), normal.data());
+    EXPECT_GT(normal[L.at(4, 5)].y, 0);   // phase 1 below y = 0.06: the other phase is above
+    EXPECT_LT(normal[L.at(4, 6)].y, 0);
+    EXPECT_NEAR(normal[L.at(4, 5)].x, 0, 1e-9);
+    EXPECT_EQ(mag(normal[L.at(4, 3)]), 0.0);  // beyond the kernel from both interfaces
+}

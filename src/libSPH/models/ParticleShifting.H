@@ -13,6 +13,11 @@
 //     such particles are not shifted (DualSPHysics' ShiftTFS criterion);
 //   - the displacement per step is bounded by maxDisplacement * h_i, so a
 //     fast particle in a sparse region cannot jump across the kernel.
+// An option the paper does not have (interface tangential): at an interface
+// between phases, grad C also points across the interface, and the shift
+// carries particles into the other phase; with it the component along the
+// interface normal n_i = sum_j V_j [phase_j != phase_i] grad_i W_ij is
+// removed (as Mokos et al. 2017 do in multiphase DualSPHysics).
 #include "Vector.H"
 
 namespace sph
@@ -22,6 +27,12 @@ namespace sph
 SPH_HD inline Vector concentrationGradientTerm(double Vj, const Vector& gradW)
 {
     return Vj * gradW;
+}
+
+// One neighbour's part of the interface normal n_i (towards the other phase).
+SPH_HD inline Vector interfaceNormalTerm(double Vj, bool otherPhase, const Vector& gradW)
+{
+    return otherPhase ? Vj * gradW : Vector();
 }
 
 // One neighbour's part of div r_i: -V_j r_ij . grad_i W_ij.
@@ -35,17 +46,24 @@ struct ShiftingCoefficients
     double A = 2;                       // -K of eq. 14
     double maxDisplacement = 0.1;       // in units of h
     double freeSurfaceThreshold = 1.5;  // on div r (2-D; 2.75 in 3-D)
+    bool tangentialAtInterface = false;
 };
 
-// Eq. 14: the shift of particle i over a step dt.
+// Eq. 14: the shift of particle i over a step dt; normal: n_i (zero away
+// from an interface or without the tangential option).
 SPH_HD inline Vector shiftingDisplacement(const ShiftingCoefficients& k, double hi, double speed, double dt,
-                                          const Vector& gradC, double divR)
+                                          const Vector& gradC, double divR, const Vector& normal = Vector())
 {
     if (divR < k.freeSurfaceThreshold)
     {
         return Vector();
     }
     Vector dr = (-k.A * hi * speed * dt) * gradC;
+    const double n2 = dot(normal, normal);
+    if (k.tangentialAtInterface && n2 > 0)
+    {
+        dr -= (dot(dr, normal) / n2) * normal;
+    }
     const double len = mag(dr), bound = k.maxDisplacement * hi;
     if (len > bound)
     {

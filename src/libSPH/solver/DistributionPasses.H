@@ -38,20 +38,22 @@ void pilotDensityPass(const CellList& cells, const std::vector<Vector>& x, const
     }
 }
 
-// gradC[i] and divR[i] for every fluid particle, with the pair mean h.
+// gradC[i] and divR[i] for every fluid particle, with the pair mean h;
+// normal[i] (when not null): the interface normal towards the other phase.
 template<class K>
 void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
-                          Vector* gradC, double* divR)
+                          Vector* gradC, double* divR, Vector* normal = nullptr)
 {
     const double radius = K::support * hMax;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        Vector g;
+        Vector g, n;
         double div = 0;
         if (in.kind[i] == static_cast<int>(ParticleKind::fluid))
         {
             const double hi = in.h[i];
+            const int phi = in.phase[i];
             cells.forEachNeighbour(i, x[static_cast<std::size_t>(i)], x, radius, [&](int j, const Vector& rij, double r2) {
                 const double hij = 0.5 * (hi + in.h[j]);
                 const double r = std::sqrt(r2);
@@ -63,10 +65,19 @@ void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, c
                 const double Vj = in.m[j] / in.rho[j];
                 g += concentrationGradientTerm(Vj, gradW);
                 div += positionDivergenceTerm(Vj, rij, gradW);
+                if (normal)
+                {
+                    const bool other = in.kind[j] == static_cast<int>(ParticleKind::fluid) && in.phase[j] != phi;
+                    n += interfaceNormalTerm(Vj, other, gradW);
+                }
             });
         }
         gradC[i] = g;
         divR[i] = div;
+        if (normal)
+        {
+            normal[i] = n;
+        }
     }
 }
 

@@ -32,9 +32,10 @@ public:
     virtual void pilotDensity(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double h0,
                               double* rhoHat) const = 0;
 
-    // Shifting: grad C (eq. 16) and div r of the fluid particles.
+    // Shifting: grad C (eq. 16) and div r of the fluid particles, and the
+    // interface normal when normal is not null.
     virtual void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
-                                  double hMax, Vector* gradC, double* divR) const = 0;
+                                  double hMax, Vector* gradC, double* divR, Vector* normal) const = 0;
 
     // dv/dt (without body forces) and drho/dt of every particle.
     virtual void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

@@ -88,9 +88,9 @@ public:
     }
 
     void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
-                          Vector* gradC, double* divR) const override
+                          Vector* gradC, double* divR, Vector* normal) const override
     {
-        shiftingGradientPass<K>(cells, x, in, hMax, gradC, divR);
+        shiftingGradientPass<K>(cells, x, in, hMax, gradC, divR, normal);
     }
 
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

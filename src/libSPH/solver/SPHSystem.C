@@ -344,7 +344,10 @@ void SPHSystem::shiftingGradient()
 {
     gradC_.resize(f_.size());
     divR_.resize(f_.size());
-    evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_, gradC_.data(), divR_.data());
+    const bool tangential = settings_.shiftingCoeffs.tangentialAtInterface;
+    interfaceNormal_.resize(tangential ? f_.size() : 0);
+    evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_, gradC_.data(), divR_.data(),
+                                 tangential ? interfaceNormal_.data() : nullptr);
 }
 
 Vector SPHSystem::shift(std::size_t s, double dt) const
@@ -353,7 +356,8 @@ Vector SPHSystem::shift(std::size_t s, double dt) const
     {
         return Vector();
     }
-    return shiftingDisplacement(settings_.shiftingCoeffs, f_.h[s], mag(f_.U[s]), dt, gradC_[s], divR_[s]);
+    const Vector normal = interfaceNormal_.empty() ? Vector() : interfaceNormal_[s];
+    return shiftingDisplacement(settings_.shiftingCoeffs, f_.h[s], mag(f_.U[s]), dt, gradC_[s], divR_[s], normal);
 }
 
 StepReport SPHSystem::step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)

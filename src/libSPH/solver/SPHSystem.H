@@ -89,7 +89,7 @@ private:
     std::vector<double> arho_, sigma_;
     // multiphase model scratch
     std::vector<double> rhoHat_, divR_;
-    std::vector<Vector> gradC_;
+    std::vector<Vector> gradC_, interfaceNormal_;
     // scratch for the schemes
     std::vector<Vector> xHalf_, uHalf_, xNew_, uNew_;
     std::vector<double> rhoHalf_, rhoNew_;

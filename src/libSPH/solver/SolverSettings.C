@@ -60,6 +60,7 @@ static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
             k.maxDisplacement = d->getCheckOrDefault<double>("maxDisplacement", 0.1, positive, "positive, in units of h");
             k.freeSurfaceThreshold = d->getCheckOrDefault<double>(
                 "freeSurfaceThreshold", -1, [](const double& v) { return v >= 0 && v <= 3; }, "between 0 and 3");
+            k.tangentialAtInterface = d->getChoiceOrDefault("interface", {"none", "tangential"}, "none") == "tangential";
         }
     }
     if (const Dictionary* d = schemes.findDict("smoothingLength"))
@@ -218,7 +219,8 @@ void SolverSettings::print(std::ostream& os) const
     if (shifting)
     {
         os << "fickian (eqs. 14-16), coefficient " << shiftingCoeffs.A << ", maxDisplacement "
-           << shiftingCoeffs.maxDisplacement << " h, freeSurfaceThreshold " << shiftingCoeffs.freeSurfaceThreshold;
+           << shiftingCoeffs.maxDisplacement << " h, freeSurfaceThreshold " << shiftingCoeffs.freeSurfaceThreshold
+           << (shiftingCoeffs.tangentialAtInterface ? ", tangential at interfaces" : "");
     }
     else
     {

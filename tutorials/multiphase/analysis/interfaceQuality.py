@@ -71,3 +71,15 @@ def scatterParticles(fig, ax, x, heavy, dp):
     x0, x1 = ax.get_xlim()
     side = 1.1 * dp / (x1 - x0) * bbox.width * 72  # points; 10 % overlap hides the hairlines
     ax.scatter(x[:, 0], x[:, 1], c=np.where(heavy, "#c0392b", "#2e86c1"), s=side * side, marker="s", linewidths=0)
+
+
+MODELS = ("standard", "multiphase", "multiphaseTangential")
+
+
+def modelOrder(model):
+    """Standard first, then the multiphase variants, then anything else."""
+    return (MODELS.index(model) if model in MODELS else len(MODELS), model)
+
+
+def lineStyle(model):
+    return {"standard": "--", "multiphase": "-"}.get(model, ":")

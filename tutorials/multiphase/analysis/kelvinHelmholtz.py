@@ -84,7 +84,7 @@ def main():
     rows, growthRows, series, failures = [], [], {}, []
     for run in args.runs:
         name = os.path.basename(run.rstrip("/"))
-        model = "multiphase" if name.startswith("multiphase") else "standard"
+        model = name.split("_dp")[0]
         dp = sphFields.entry(os.path.join(run, "system", "runParameters"), "dp")
         log = sphFields.solverLog(run)
         ph = log["phases"]
@@ -137,7 +137,7 @@ def plot(case, series):
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for run, (dp, model, t, a, sigma, window) in series.items():
-        line, = ax.semilogy(t, a, "-" if model == "multiphase" else "--", label="%s dp %.3g mm" % (model, dp * 1e3))
+        line, = ax.semilogy(t, a, interfaceQuality.lineStyle(model), label="%s dp %.3g mm" % (model, dp * 1e3))
         if sigma == sigma:
             tt = np.linspace(window[0], window[1], 20)
             i0 = int(np.argmin(abs(t - window[0])))
@@ -155,7 +155,7 @@ def plot(case, series):
     for run, s in series.items():
         byRes.setdefault(s[0], {})[s[1]] = run
     for dp, runs in sorted(byRes.items(), reverse=True):
-        models = [m for m in ("standard", "multiphase") if m in runs]
+        models = sorted(runs, key=interfaceQuality.modelOrder)
         tEnd = min(sphFields.timeDirs(r)[-1][0] for r in runs.values())
         for tWant in sorted({0.5 * tEnd, tEnd}):
             fig, axes = plt.subplots(len(models), 1, figsize=(7, 2.2 * len(models) + 0.4), squeeze=False)

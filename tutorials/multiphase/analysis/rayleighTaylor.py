@@ -73,7 +73,7 @@ def fitGrowth(t, a):
 def runInfo(run):
     dp = sphFields.entry(os.path.join(run, "system", "runParameters"), "dp")
     A = sphFields.entry(os.path.join(run, "system", "runParameters"), "A")
-    model = "multiphase" if os.path.basename(run.rstrip("/")).startswith("multiphase") else "standard"
+    model = os.path.basename(run.rstrip("/")).split("_dp")[0]
     return dp, A, model
 
 
@@ -161,7 +161,7 @@ def plot(case, series):
     for run, (dp, A, model, ts, tips, amps) in series.items():
         if A < 0.05:
             continue
-        style = "-" if model == "multiphase" else "--"
+        style = interfaceQuality.lineStyle(model)
         lab = "%s dp %.3g mm" % (model, dp * 1e3)
         ax.plot(ts, [m["yBubble"] for m in tips], style, label=lab + " bubble")
         ax.plot(ts, [m["ySpike"] for m in tips], style, label=lab + " spike")
@@ -195,7 +195,7 @@ def plot(case, series):
     for dp, runs in sorted(byRes.items(), reverse=True):
         tEnd = min(sphFields.timeDirs(r)[-1][0] for r in runs.values())
         for tWant in sorted({round(tEnd / 2, 6), tEnd}):
-            models = [m for m in ("standard", "multiphase") if m in runs]
+            models = sorted(runs, key=interfaceQuality.modelOrder)
             fig, axes = plt.subplots(1, len(models), figsize=(3.2 * len(models), 5.6), squeeze=False)
             for ax, m in zip(axes[0], models):
                 t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
