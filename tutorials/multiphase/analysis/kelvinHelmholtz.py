@@ -2,8 +2,9 @@
 """Kelvin-Helmholtz analysis (paper section 3.4): for each run directory
     - the amplitude of the lambda = 1/6 mode of v_y on the interface line
       y = 0 (postProcessing/interface/<t>/y0_U.xy, every 40 steps) against
-      time; its exponential growth rate fitted where the mode grows between
-      2 and 8 times its smallest value before saturation;
+      time; its exponential growth rate fitted from the last time it is
+      below 2 times its smallest value to the first time it reaches 8 times
+      it (after the start-up transient, before saturation);
     - linear theory for a vortex sheet: sigma = k |v2 - v1| sqrt(rho1 rho2) /
       (rho1 + rho2), and eq. 28, tau = (rho1 + rho2) lambda / (sqrt(rho1 rho2)
       |v2 - v1|) = 2 pi / sigma: the measured onset time is 2 pi over the
@@ -54,21 +55,21 @@ def modeSeries(run):
 
 
 def fitGrowth(t, a):
-    """Rate of a ~ exp(sigma t) where a is between 2 and 8 times its minimum before its peak."""
+    """Rate of a ~ exp(sigma t) from the last time a is below 2 times its
+    minimum (before the peak) to the first time it reaches 8 times it."""
     if len(t) < 5:
         return float("nan"), (float("nan"), float("nan"))
     peak = int(np.argmax(a))
     iMin = int(np.argmin(a[:peak + 1]))
-    sel = np.zeros(len(a), bool)
-    sel[iMin:peak + 1] = (a[iMin:peak + 1] >= 2 * a[iMin]) & (a[iMin:peak + 1] <= 8 * a[iMin])
-    # the first contiguous stretch only
-    idx = np.flatnonzero(sel)
-    if len(idx) < 3:
+    above8 = np.flatnonzero(a[iMin:peak + 1] >= 8 * a[iMin])
+    if len(above8) == 0:
         return float("nan"), (float("nan"), float("nan"))
-    stop = idx[0]
-    while stop + 1 < len(a) and sel[stop + 1]:
-        stop += 1
-    idx = np.arange(idx[0], stop + 1)
+    j8 = iMin + int(above8[0])
+    below2 = np.flatnonzero(a[iMin:j8] < 2 * a[iMin])
+    j2 = iMin + int(below2[-1]) + 1
+    if j8 - j2 < 2:
+        return float("nan"), (float("nan"), float("nan"))
+    idx = np.arange(j2, j8 + 1)
     sigma = np.polyfit(t[idx], np.log(a[idx]), 1)[0]
     return float(sigma), (float(t[idx[0]]), float(t[idx[-1]]))
 
