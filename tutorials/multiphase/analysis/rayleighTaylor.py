@@ -3,10 +3,15 @@
     - the spike tip (lowest heavy particle) and the bubble tip (highest light
       particle) against time, particles isolated in the other phase left out,
       beside the nonlinear bubble and spike speeds of Goncharov (2002);
-    - for the small-amplitude runs (A < 0.05 m), the amplitude of the
-      sin(2 pi x) mode of the interface, fitted to a0 cosh(n t) (a fluid at
-      rest first), against linear theory sqrt(A k g) with its viscous
-      correction sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8 (2-D);
+    - for the small-amplitude runs (A < 0.05 m), the growth rate n of the
+      sin(2 pi x) mode from its vertical velocity on y = 1
+      (postProcessing/interface/<t>/y1_U.xy, every 40 steps), fitted to
+      b sinh(n t) (a fluid at rest first) while the interface amplitude
+      stays linear (k a < 0.3), against linear theory sqrt(A k g) with its
+      viscous correction sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8
+      (2-D). The interface amplitude itself (from the heavy volume in each
+      column) moves only when particles cross a column boundary, which at
+      a = 1 dp takes a third of a second: it is reported, not fitted;
     - interface quality: voids (points of a dp/2 grid inside the tank farther
       than 1 dp from every particle), the share of particles isolated inside
       the other phase (every neighbour within 2 dp of the other phase), the
@@ -54,20 +59,41 @@ def modeAmplitude(x, phase, vol, dp, heavy):
     return -2.0 / n * np.sum((eta - eta.mean()) * np.sin(K * xc))
 
 
-def fitGrowth(t, a):
-    """n of a0 cosh(n t) over the linear regime, by least squares on a grid of n."""
-    t, a = np.asarray(t), np.asarray(a)
-    sel = a <= LINEAR_MAX
-    # the regime ends at the first time a leaves it
-    if not sel.all():
-        sel[np.argmin(sel):] = False
-    t, a = t[sel], a[sel]
-    if len(t) < 4:
-        return float("nan"), 0.0
-    a0 = a[0]
+def vyModeSeries(run):
+    """(t, b): b the sin(2 pi x) coefficient of v_y on y = 1, per sample."""
+    base = os.path.join(run, "postProcessing", "interface")
+    out = []
+    for name in (os.listdir(base) if os.path.isdir(base) else []):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        d = np.loadtxt(os.path.join(base, name, "y1_U.xy"))
+        out.append((t, 2.0 / len(d) * np.sum(d[:, 2] * np.sin(K * d[:, 0]))))
+    out.sort()
+    return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+
+
+def fitGrowth(tv, b, ta, a):
+    """n of |b| = B sinh(n t) up to the first time the interface amplitude a
+    (at times ta) leaves the linear regime; least squares in log |b| over a
+    grid of n (B from each n's mean). Returns n and the end of the window."""
+    tEnd = ta[-1]
+    out = np.flatnonzero(np.abs(a) > LINEAR_MAX)
+    if len(out):
+        tEnd = ta[out[0]]
+    sel = (tv > 0) & (tv <= tEnd) & (np.abs(b) > 0)
+    t, lb = tv[sel], np.log(np.abs(b[sel]))
+    if len(t) < 5:
+        return float("nan"), float(tEnd)
     ns = np.linspace(0.05, 5, 4951)
-    err = [np.sum((np.log(a) - np.log(a0 * np.cosh(n * t))) ** 2) for n in ns]
-    return float(ns[int(np.argmin(err))]), float(t[-1])
+    best, bestErr = float("nan"), np.inf
+    for n in ns:
+        r = lb - np.log(np.sinh(n * t))
+        err = np.sum((r - r.mean()) ** 2)
+        if err < bestErr:
+            best, bestErr = float(n), err
+    return best, float(tEnd)
 
 
 def runInfo(run):
@@ -104,7 +130,7 @@ def main():
                             "yBubble": "%.5f" % m["yBubble"], "modeAmplitude": "%.6f" % a,
                             "voids": m["voids"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                             "interfaceLength": "%.4f" % m["interfaceLength"]})
-        series[run] = (dp, A, model, np.array(ts), tips, np.array(amps))
+        series[run] = (dp, A, model, np.array(ts), tips, np.array(amps), vyModeSeries(run))
         last = tips[-1]
         rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
         At = (rhoH - rhoL) / (rhoH + rhoL)
@@ -128,7 +154,8 @@ def main():
             row["bubbleSpeed"] = "%.4f" % np.polyfit(ts_[win], yb, 1)[0]
             row["spikeSpeed"] = "%.4f" % -np.polyfit(ts_[win], ys, 1)[0]
         if A < 0.05:
-            n, tEnd = fitGrowth(ts, amps)
+            tv, bv = vyModeSeries(run)
+            n, tEnd = fitGrowth(tv, bv, np.array(ts), np.array(amps))
             ph = log["phases"]
             cMean = 0.5 * (ph["light"]["c0"] + ph["heavy"]["c0"])
             nu = ph["light"]["alpha"] * 1.3 * dp * cMean / 8
@@ -158,7 +185,7 @@ def plot(case, series):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for run, (dp, A, model, ts, tips, amps) in series.items():
+    for run, (dp, A, model, ts, tips, amps, _) in series.items():
         if A < 0.05:
             continue
         style = interfaceQuality.lineStyle(model)
@@ -175,14 +202,21 @@ def plot(case, series):
     lin = {r: s for r, s in series.items() if s[1] < 0.05}
     if lin:
         fig, ax = plt.subplots(figsize=(7, 4.5))
-        for run, (dp, A, model, ts, tips, amps) in lin.items():
-            ax.semilogy(ts, amps, "o", ms=3, label="%s dp %.3g mm" % (model, dp * 1e3))
-            n, _ = fitGrowth(ts, amps)
-            ax.semilogy(ts, amps[0] * np.cosh(n * ts), "-", lw=0.8, label="fit: n = %.3f 1/s" % n)
-        ax.axhline(LINEAR_MAX, color="grey", lw=0.5)
+        for run, (dp, A, model, ts, tips, amps, (tv, bv)) in lin.items():
+            if len(tv) == 0:
+                continue
+            line, = ax.semilogy(tv, np.abs(bv), lw=1, label="%s dp %.3g mm" % (model, dp * 1e3))
+            n, tEnd = fitGrowth(tv, bv, ts, amps)
+            if n == n:
+                sel = (tv > 0) & (tv <= tEnd)
+                r = np.log(np.abs(bv[sel])) - np.log(np.sinh(n * tv[sel]))
+                tt = tv[sel]
+                ax.semilogy(tt, np.exp(r.mean()) * np.sinh(n * tt), "--", color=line.get_color(), lw=0.8,
+                            label="fit to t = %.2f s: n = %.3f 1/s" % (tEnd, n))
         ax.set_xlabel("t [s]")
-        ax.set_ylabel("sin(2 pi x) mode amplitude [m]")
-        ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth")
+        ax.set_ylabel("|v_y| of the sin(2 pi x) mode on y = 1 [m/s]")
+        ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth (theory %.3f 1/s inviscid)" % math.sqrt(
+            (1800 - 1000) / 2800 * K * G))
         ax.legend(fontsize=7)
         fig.tight_layout()
         sphFields.savePng(fig, os.path.join(case, "growth.png"))
