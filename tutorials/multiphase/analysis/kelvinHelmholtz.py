@@ -8,7 +8,8 @@
     - linear theory for a vortex sheet: sigma = k |v2 - v1| sqrt(rho1 rho2) /
       (rho1 + rho2), and eq. 28, tau = (rho1 + rho2) lambda / (sqrt(rho1 rho2)
       |v2 - v1|) = 2 pi / sigma: the measured onset time is 2 pi over the
-      measured rate;
+      measured rate; tPeak, the time of the mode's largest amplitude (the
+      rolled-up vortices), is given beside it;
     - interface quality at the last time (../analysis/interfaceQuality.py)
       and the mixing-layer width (heavy particles' highest minus light
       particles' lowest, isolated ones left out);
@@ -110,6 +111,7 @@ def main():
                "sigmaError": "%.4f" % (sigma / sigmaTheory - 1), "fitFrom": window[0], "fitTo": window[1],
                "onsetMeasured": "%.4f" % (2 * math.pi / sigma) if sigma > 0 else "",
                "onsetEq28": "%.4f" % tauEq28,
+               "tPeak": "%.4f" % t[int(np.argmax(a))] if len(a) else "",
                "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
                "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                "interfaceLength": "%.4f" % m["interfaceLength"], "mixingWidth": "%.4f" % (yHeavyTop - yLightBottom),
