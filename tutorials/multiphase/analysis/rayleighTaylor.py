@@ -7,7 +7,7 @@
       sin(2 pi x) mode from its vertical velocity on y = 1
       (postProcessing/interface/<t>/y1_U.xy, every 40 steps), fitted to
       b sinh(n t) (a fluid at rest first) while the interface amplitude
-      stays linear (k a < 0.3), against linear theory sqrt(A k g) with its
+      stays linear (k a < 0.3) and the mode still grows, against linear theory sqrt(A k g) with its
       viscous correction sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8
       (2-D). The interface amplitude itself (from the heavy volume in each
       column) moves only when particles cross a column boundary, which at
@@ -76,12 +76,19 @@ def vyModeSeries(run):
 
 def fitGrowth(tv, b, ta, a):
     """n of |b| = B sinh(n t) up to the first time the interface amplitude a
-    (at times ta) leaves the linear regime; least squares in log |b| over a
-    grid of n (B from each n's mean). Returns n and the end of the window."""
+    (at times ta) leaves the linear regime, or |b| (smoothed over 41 samples)
+    reaches the maximum it then falls 3 % below; least squares in log |b| over a grid of n (B from
+    each n's mean). Returns n and the end of the window."""
     tEnd = ta[-1]
     out = np.flatnonzero(np.abs(a) > LINEAR_MAX)
     if len(out):
         tEnd = ta[out[0]]
+    if len(b) > 20:
+        smooth = np.convolve(np.abs(b), np.ones(41) / 41, mode="same")  # 0.2 s: the acoustic wiggle out
+        runMax = np.maximum.accumulate(smooth)
+        falling = np.flatnonzero((smooth < 0.97 * runMax) & (tv > 0.1))
+        if len(falling):
+            tEnd = min(tEnd, tv[int(np.argmax(smooth[:falling[0]]))])
     sel = (tv > 0) & (tv <= tEnd) & (np.abs(b) > 0)
     t, lb = tv[sel], np.log(np.abs(b[sel]))
     if len(t) < 5:
@@ -93,6 +100,8 @@ def fitGrowth(tv, b, ta, a):
         err = np.sum((r - r.mean()) ** 2)
         if err < bestErr:
             best, bestErr = float(n), err
+    if best in (ns[0], ns[-1]):
+        best = float("nan")  # no sinh-shaped growth in the window: not a rate
     return best, float(tEnd)
 
 
