@@ -334,7 +334,8 @@ void SPHSystem::updateSmoothingLength()
     hMax_ = hMax;
     if (evaluator_->support() * hMax_ > cellRadius_)
     {
-        // The particles are in cell order already: the new build keeps it.
+        // h grew past the cells' slack: cells for the same positions, larger (the
+        // particles are not reordered again; the loops follow the cells).
         cellRadius_ = searchRadius();
         cells_.build(f_.position, cellRadius_, settings_.periodic, settings_.dimensions);
     }
