@@ -3,12 +3,27 @@
 // while at maxCo 0.2, and the largest fluid speed.
 #include "ParticleKind.H"
 #include "SPHSystem.H"
+#include "TaitEquationOfState.H"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace sph::testing
 {
+
+// A phase from its equation of state's B (c0 follows from it).
+inline PhaseConstants phaseWithB(double rho0, double gamma, double B, double alpha, double nu = 0)
+{
+    PhaseConstants p;
+    p.rho0 = rho0;
+    p.gamma = gamma;
+    p.B = B;
+    p.c0 = std::sqrt(B * gamma / rho0);
+    p.mu = rho0 * nu;
+    p.alpha = alpha;
+    return p;
+}
 
 inline double maxFluidSpeed(const ParticleFields& f)
 {

@@ -15,21 +15,11 @@
 
 using namespace sph;
 using sph::testing::maxFluidSpeed;
+using sph::testing::phaseWithB;
 using sph::testing::run;
 
 namespace
 {
-
-PhaseConstants phaseWithB(double rho0, double gamma, double B, double alpha)
-{
-    PhaseConstants p;
-    p.rho0 = rho0;
-    p.gamma = gamma;
-    p.B = B;
-    p.c0 = std::sqrt(B * gamma / rho0);
-    p.alpha = alpha;
-    return p;
-}
 
 SolverSettings multiphaseSettings(bool shifting, bool variableH, double h0)
 {

@@ -22,13 +22,8 @@ namespace
 
 PhaseConstants phase(double rho0, double c0, double nu, double alpha)
 {
-    PhaseConstants p;
-    p.rho0 = rho0;
-    p.gamma = 7;
-    p.c0 = c0;
-    p.B = TaitEquationOfState::bFromSoundSpeed(c0, rho0, 7);
-    p.mu = rho0 * nu;
-    p.alpha = alpha;
+    PhaseConstants p = sph::testing::phaseWithB(rho0, 7, TaitEquationOfState::bFromSoundSpeed(c0, rho0, 7), alpha, nu);
+    p.c0 = c0;  // exactly the given one, not its round trip through B
     return p;
 }
 

@@ -124,13 +124,8 @@ def main():
             if len(a) == 0 or a.max() < 2 * a.min():
                 failures.append("%s: the v_y mode did not grow twofold" % run)
 
-    sphFields.writeValidation(args.case, rows)
     sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
-    if not args.no_plot:
-        plot(args.case, series)
-    for f in failures:
-        print("FAILED: " + f)
-    return 1 if failures else 0
+    return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
 
 
 def plot(case, series):

@@ -179,13 +179,8 @@ def main():
             if not (tips[-1]["ySpike"] < tips[0]["ySpike"] - 0.05 and tips[-1]["yBubble"] > tips[0]["yBubble"] + 0.05):
                 failures.append("%s: the spike did not fall or the bubble did not rise by 0.05 m" % run)
 
-    sphFields.writeValidation(args.case, rows)
     sphFields.writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
-    if not args.no_plot:
-        plot(args.case, series)
-    for f in failures:
-        print("FAILED: " + f)
-    return 1 if failures else 0
+    return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
 
 
 def plot(case, series):

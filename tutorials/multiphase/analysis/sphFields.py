@@ -133,3 +133,14 @@ def writeValidation(case, rows):
     for r in rows:
         print("  ".join("%s %s" % (k, r[k]) for k in keys if k in r))
     return keys
+
+
+def finish(case, rows, series, failures, plot=None):
+    """validation.csv, the plots (plot(case, series), unless None), the
+    failures printed; returns the exit status."""
+    writeValidation(case, rows)
+    if plot is not None:
+        plot(case, series)
+    for f in failures:
+        print("FAILED: " + f)
+    return 1 if failures else 0
