@@ -60,6 +60,7 @@ if(SPH_BUILD_UTILITIES)
     add_subdirectory(src/libSPHtools)
 endif()
 add_subdirectory(applications)
+add_subdirectory(benchmarks/sphBenchCase)
 
 enable_testing()
 if(SPH_BUILD_TESTS)

@@ -9,7 +9,22 @@ file(GLOB SPH_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects/*.C)
 
+# The CUDA backend (backends/cuda): the same per-particle functions in
+# kernels; built whenever nvcc is present, run only where a GPU is.
+if(SPH_HAVE_CUDA)
+    file(GLOB SPH_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/cuda/*.cu)
+    list(APPEND SPH_SOURCES ${SPH_CUDA_SOURCES})
+endif()
+
 add_library(SPH SHARED ${SPH_SOURCES})
+if(SPH_HAVE_CUDA)
+    target_compile_definitions(SPH PRIVATE SPH_HAVE_CUDA)
+    target_include_directories(SPH PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/backends/cuda)
+    # constexpr std:: members (std::array, std::max) in device code; the
+    # host compiler keeps its own warnings.
+    target_compile_options(SPH PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
+    set_target_properties(SPH PROPERTIES CUDA_RUNTIME_LIBRARY Static)
+endif()
 target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/core

@@ -11,6 +11,7 @@ using namespace sph;
 int main(int argc, char** argv)
 {
     ArgList args("sphFoam", "Solve the case: weakly-compressible SPH, one or more fluid phases.");
+    args.addOption("device", "cpu|cuda|auto", "Where the particles are stepped (overrides controlDict's device; default auto: the GPU when one is present)");
     return runApplication(args, argc, argv, [](ArgList& args) {
         args.printBanner(std::cout);
         SolverCase run(args, std::cout);

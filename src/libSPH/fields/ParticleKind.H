@@ -1,6 +1,8 @@
 #pragma once
 // What a particle is. Stored as a label field "kind" on disk; the names are
 // written in that file's header (kindNames) so the file describes itself.
+#include "hostDevice.H"
+
 #include <string>
 #include <vector>
 
@@ -23,7 +25,12 @@ const std::string& kindName(ParticleKind k);
 // False when the name is unknown.
 bool kindFromName(const std::string& name, ParticleKind& k);
 
-inline bool isBoundaryKind(int k)
+SPH_HD inline bool isFluidKind(int k)
+{
+    return k == static_cast<int>(ParticleKind::fluid);
+}
+
+SPH_HD inline bool isBoundaryKind(int k)
 {
     return k == static_cast<int>(ParticleKind::wall) || k == static_cast<int>(ParticleKind::movingWall);
 }

@@ -8,34 +8,8 @@
 namespace sph
 {
 
-Vector PeriodicBox::wrap(Vector x) const
-{
-    for (int a = 0; a < 3; ++a)
-    {
-        if (periodic[static_cast<std::size_t>(a)])
-        {
-            const double L = max[a] - min[a];
-            if (x[a] < min[a])
-            {
-                x[a] += L * std::ceil((min[a] - x[a]) / L);
-            }
-            else if (x[a] >= max[a])
-            {
-                x[a] -= L * std::floor((x[a] - min[a]) / L);
-            }
-            if (x[a] >= max[a])  // round-off at the upper end
-            {
-                x[a] = min[a];
-            }
-        }
-    }
-    return x;
-}
-
 void CellList::build(const std::vector<Vector>& x, double cellSize, const PeriodicBox& box, int dimensions)
 {
-    box_ = box;
-    dims_ = dimensions;
     Vector lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0);
     Vector hi(-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0);
     if (dimensions == 3)
@@ -65,54 +39,16 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     {
         lo = hi = Vector();
     }
-    for (int a = 0; a < 3; ++a)
-    {
-        const std::size_t sa = static_cast<std::size_t>(a);
-        if (a >= dimensions)
-        {
-            n_[sa] = 1;
-            size_[sa] = 1;
-            origin_[a] = 0;
-        }
-        else if (box.periodic[sa])
-        {
-            const double L = box.max[a] - box.min[a];
-            n_[sa] = static_cast<int>(std::floor(L / cellSize));
-            if (n_[sa] < 3)
-            {
-                throw FatalError("The periodic length " + formatScalar(L) + " holds fewer than 3 kernel supports ("
-                                 + formatScalar(cellSize) + "): a particle would meet its own image");
-            }
-            size_[sa] = L / n_[sa];
-            origin_[a] = box.min[a];
-        }
-        else
-        {
-            const double span = hi[a] - lo[a];
-            const double cells = std::floor(span / cellSize) + 1;
-            if (cells > 1e8)
-            {
-                throw FatalError("The particles span " + formatScalar(span) + " along axis " + std::to_string(a)
-                                 + ": too many cells (a particle far away?)");
-            }
-            n_[sa] = static_cast<int>(cells);
-            size_[sa] = cellSize;
-            origin_[a] = lo[a];
-        }
-    }
-    const std::size_t nCells = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(n_[2]);
-    if (nCells > 200000000)
-    {
-        throw FatalError("The neighbour search needs " + std::to_string(nCells) + " cells: the particles are spread too far");
-    }
+    grid_ = geometry(lo, hi, cellSize, box, dimensions);
+    const std::size_t nCells = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1])
+        * static_cast<std::size_t>(grid_.n[2]);
     // Counting sort by cell: stable, so equal states give equal orders.
     cellStart_.assign(nCells + 1, 0);
     particleCell_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < np; ++i)
     {
-        std::array<int, 3> c;
-        particleCell_[static_cast<std::size_t>(i)] = cellOf(x[static_cast<std::size_t>(i)], c);
+        particleCell_[static_cast<std::size_t>(i)] = grid_.cellOf(x[static_cast<std::size_t>(i)]);
     }
     for (std::size_t i = 0; i < x.size(); ++i)
     {
@@ -128,6 +64,53 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     {
         sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(particleCell_[i])]++)] = static_cast<int>(i);
     }
+}
+
+NeighbourGrid CellList::geometry(Vector lo, Vector hi, double cellSize, const PeriodicBox& box, int dimensions)
+{
+    NeighbourGrid g;
+    g.box = box;
+    g.dims = dimensions;
+    for (int a = 0; a < 3; ++a)
+    {
+        if (a >= dimensions)
+        {
+            g.n[a] = 1;
+            g.size[a] = 1;
+            g.origin[a] = 0;
+        }
+        else if (box.periodic[a])
+        {
+            const double L = box.max[a] - box.min[a];
+            g.n[a] = static_cast<int>(std::floor(L / cellSize));
+            if (g.n[a] < 3)
+            {
+                throw FatalError("The periodic length " + formatScalar(L) + " holds fewer than 3 kernel supports ("
+                                 + formatScalar(cellSize) + "): a particle would meet its own image");
+            }
+            g.size[a] = L / g.n[a];
+            g.origin[a] = box.min[a];
+        }
+        else
+        {
+            const double span = hi[a] - lo[a];
+            const double cells = std::floor(span / cellSize) + 1;
+            if (cells > 1e8)
+            {
+                throw FatalError("The particles span " + formatScalar(span) + " along axis " + std::to_string(a)
+                                 + ": too many cells (a particle far away?)");
+            }
+            g.n[a] = static_cast<int>(cells);
+            g.size[a] = cellSize;
+            g.origin[a] = lo[a];
+        }
+    }
+    const double nCells = double(g.n[0]) * double(g.n[1]) * double(g.n[2]);
+    if (nCells > 2e8)
+    {
+        throw FatalError("The neighbour search needs " + formatScalar(nCells) + " cells: the particles are spread too far");
+    }
+    return g;
 }
 
 void CellList::markReordered()

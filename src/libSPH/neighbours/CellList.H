@@ -3,7 +3,7 @@
 // support, particles sorted by cell (counting sort, stable), cell ranges.
 // Periodic directions wrap over whole cells and hand the image offset to the
 // caller, so no particle is copied.
-#include "Vector.H"
+#include "NeighbourGrid.H"
 
 #include <array>
 #include <cmath>
@@ -12,17 +12,6 @@
 
 namespace sph
 {
-
-struct PeriodicBox
-{
-    std::array<bool, 3> periodic{{false, false, false}};
-    Vector min, max;  // the period along each periodic axis
-
-    Vector length() const { return max - min; }
-    bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
-    // Brings a position back into [min, max) along the periodic axes.
-    Vector wrap(Vector x) const;
-};
 
 class CellList
 {
@@ -46,92 +35,32 @@ public:
     void forEachNeighbour(int i, const Vector& xi, const std::vector<Vector>& x, double radius, F&& f) const;
 
     std::size_t nCells() const { return cellStart_.size() - 1; }
-    const std::array<int, 3>& cellCounts() const { return n_; }
-    double cellSize(int axis) const { return size_[static_cast<std::size_t>(axis)]; }
+    std::array<int, 3> cellCounts() const { return {{grid_.n[0], grid_.n[1], grid_.n[2]}}; }
+    double cellSize(int axis) const { return grid_.size[axis]; }
+
+    // The grid with pointers into this list (valid until the next build).
+    NeighbourGrid view() const
+    {
+        NeighbourGrid g = grid_;
+        g.cellStart = cellStart_.data();
+        g.sorted = sorted_.data();
+        return g;
+    }
+
+    // The grid geometry (cell counts, sizes, origin) these positions need.
+    static NeighbourGrid geometry(Vector lo, Vector hi, double cellSize, const PeriodicBox& box, int dimensions);
 
 private:
-    int cellOf(const Vector& x, std::array<int, 3>& c) const;
-
-    std::array<int, 3> n_{{1, 1, 1}};
-    std::array<double, 3> size_{{1, 1, 1}};
-    Vector origin_;
-    PeriodicBox box_;
-    int dims_ = 3;
+    NeighbourGrid grid_;
     std::vector<int> cellStart_;  // size nCells + 1
     std::vector<int> sorted_;
     std::vector<int> particleCell_;
 };
 
-inline int CellList::cellOf(const Vector& x, std::array<int, 3>& c) const
-{
-    for (int a = 0; a < 3; ++a)
-    {
-        const std::size_t sa = static_cast<std::size_t>(a);
-        int k = static_cast<int>(std::floor((x[a] - origin_[a]) / size_[sa]));
-        k = k < 0 ? 0 : (k >= n_[sa] ? n_[sa] - 1 : k);
-        c[sa] = k;
-    }
-    return (c[2] * n_[1] + c[1]) * n_[0] + c[0];
-}
-
 template<class F>
 void CellList::forEachNeighbour(int i, const Vector& xi, const std::vector<Vector>& x, double radius, F&& f) const
 {
-    std::array<int, 3> c;
-    cellOf(xi, c);
-    const double r2max = radius * radius;
-    const Vector L = box_.length();
-    const int dz = dims_ == 3 ? 1 : 0;
-    for (int oz = -dz; oz <= dz; ++oz)
-    {
-        int cz = c[2] + oz;
-        double sz = 0;
-        if (cz < 0 || cz >= n_[2])
-        {
-            if (!box_.periodic[2]) continue;
-            sz = cz < 0 ? -L.z : L.z;
-            cz = cz < 0 ? cz + n_[2] : cz - n_[2];
-        }
-        for (int oy = -1; oy <= 1; ++oy)
-        {
-            int cy = c[1] + oy;
-            double sy = 0;
-            if (cy < 0 || cy >= n_[1])
-            {
-                if (!box_.periodic[1]) continue;
-                sy = cy < 0 ? -L.y : L.y;
-                cy = cy < 0 ? cy + n_[1] : cy - n_[1];
-            }
-            for (int ox = -1; ox <= 1; ++ox)
-            {
-                int cx = c[0] + ox;
-                double sx = 0;
-                if (cx < 0 || cx >= n_[0])
-                {
-                    if (!box_.periodic[0]) continue;
-                    sx = cx < 0 ? -L.x : L.x;
-                    cx = cx < 0 ? cx + n_[0] : cx - n_[0];
-                }
-                // The image of a cell beyond the period: its particles sit at x_j + s.
-                const Vector shift(sx, sy, sz);
-                const int cell = (cz * n_[1] + cy) * n_[0] + cx;
-                for (int k = cellStart_[static_cast<std::size_t>(cell)]; k < cellStart_[static_cast<std::size_t>(cell) + 1]; ++k)
-                {
-                    const int j = sorted_[static_cast<std::size_t>(k)];
-                    if (j == i)
-                    {
-                        continue;
-                    }
-                    const Vector rij = xi - (x[static_cast<std::size_t>(j)] + shift);
-                    const double r2 = magSqr(rij);
-                    if (r2 < r2max)
-                    {
-                        f(j, rij, r2);
-                    }
-                }
-            }
-        }
-    }
+    view().forEachNeighbour(i, xi, x.data(), radius, f);
 }
 
 } // namespace sph

@@ -6,6 +6,7 @@
 #include "LaminarViscosity.H"
 #include "WendlandC2Kernel.H"
 
+#include <cstddef>
 #include <string>
 
 namespace sph
@@ -42,6 +43,16 @@ struct Features
     static constexpr bool laplacianCorrection =
         V_ == ViscosityChoice::laminarHarmonicCorrected || V_ == ViscosityChoice::laminarArithmeticCorrected;
 };
+
+// The one list of supported combinations, by index: viscosity (5) x
+// momentum (2) x density diffusion (3) x boundary (2) for each dimension and
+// kernel. The OpenMP loops (RateEvaluatorList.H) and the CUDA kernels
+// (backends/cuda) are instantiated from it.
+inline constexpr std::size_t nCombinationsPerKernel = 60;
+
+template<int Dim, KernelChoice K, std::size_t I>
+using FeaturesAt = Features<Dim, K, static_cast<ViscosityChoice>(I / 12), static_cast<MomentumChoice>((I / 6) % 2),
+                            static_cast<DiffusionChoice>((I / 2) % 3), static_cast<BoundaryChoice>(I % 2)>;
 
 // Names as the dictionaries spell them (also used in the log).
 const char* kernelName(KernelChoice k);

@@ -25,15 +25,10 @@ std::unique_ptr<RateEvaluator> makeEvaluatorFor()
     return std::make_unique<RateEvaluatorImpl<F>>();
 }
 
-// One combination per index: viscosity (5) x momentum (2) x diffusion (3) x boundary (2).
 template<int Dim, KernelChoice K, std::size_t I>
 void addEvaluator(std::vector<EvaluatorEntry>& list)
 {
-    constexpr auto v = static_cast<ViscosityChoice>(I / 12);
-    constexpr auto m = static_cast<MomentumChoice>((I / 6) % 2);
-    constexpr auto d = static_cast<DiffusionChoice>((I / 2) % 3);
-    constexpr auto b = static_cast<BoundaryChoice>(I % 2);
-    using F = Features<Dim, K, v, m, d, b>;
+    using F = FeaturesAt<Dim, K, I>;
     list.push_back({featureKeyOf<F>(), &makeEvaluatorFor<F>});
 }
 
@@ -42,8 +37,6 @@ void addEvaluators(std::vector<EvaluatorEntry>& list, std::index_sequence<I...>)
 {
     (addEvaluator<Dim, K, I>(list), ...);
 }
-
-inline constexpr std::size_t nCombinationsPerKernel = 60;
 
 void addEvaluators2DWendland(std::vector<EvaluatorEntry>& list);
 void addEvaluators2DCubic(std::vector<EvaluatorEntry>& list);

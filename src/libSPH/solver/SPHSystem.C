@@ -2,6 +2,7 @@
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
 #include "TaitEquationOfState.H"
+#include "TimeSchemeUpdates.H"
 #include "VariableSmoothingLength.H"
 #include "error.H"
 #include "numberFormat.H"
@@ -9,76 +10,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 
 namespace sph
 {
 
-static const char* const verletPrevU = "UPrev";
-static const char* const verletPrevRho = "rhoPrev";
-
-static std::string str(const Vector& v)
-{
-    return "(" + formatScalar(v.x, 8) + " " + formatScalar(v.y, 8) + " " + formatScalar(v.z, 8) + ")";
-}
-
 SPHSystem::SPHSystem(ParticleFields fields, const SolverSettings& settings)
     : settings_(settings), f_(std::move(fields)), evaluator_(makeRateEvaluator(settings.features))
 {
-    f_.checkSizes();
-    if (f_.size() == 0)
-    {
-        throw FatalError("The case holds no particles");
-    }
-    if (f_.phaseNames != settings_.phaseNames)
-    {
-        std::string a, b;
-        for (const auto& n : f_.phaseNames) a += " " + n;
-        for (const auto& n : settings_.phaseNames) b += " " + n;
-        throw FatalError("The particles' phases (" + a + " ) differ from constant/phaseProperties (" + b
-                         + " ): generate the particles again with sphParticles");
-    }
-    hMax_ = *std::max_element(f_.h.begin(), f_.h.end());
-    if (settings_.variableSmoothingLength && !(settings_.h0 > 0))
-    {
-        throw FatalError("The variable smoothing length needs h0 > 0 (constant/domain), got " + formatScalar(settings_.h0));
-    }
-    for (int i = 0; i < settings_.phases.n; ++i)
-    {
-        nuMax_ = std::max(nuMax_, settings_.phases[i].mu / settings_.phases[i].rho0);
-    }
-    // Particles may travel half the initial extent beyond it before a run is
-    // stopped as broken (periodic directions wrap instead).
-    Vector lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
-    for (const Vector& x : f_.position)
-    {
-        for (int a = 0; a < 3; ++a)
-        {
-            lo[a] = std::min(lo[a], x[a]);
-            hi[a] = std::max(hi[a], x[a]);
-        }
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-        const double margin = std::max(0.5 * (hi[a] - lo[a]), 10 * hMax_);
-        allowedMin_[a] = lo[a] - margin;
-        allowedMax_[a] = hi[a] + margin;
-    }
-    if (settings_.timeScheme == TimeScheme::verlet)
-    {
-        // Verlet steps from the previous level; a fresh start has none yet.
-        if (!f_.extraVectors.count(verletPrevU))
-        {
-            f_.extraVectors[verletPrevU] = f_.U;
-        }
-        if (!f_.extraScalars.count(verletPrevRho))
-        {
-            f_.extraScalars[verletPrevRho] = f_.rho;
-        }
-    }
-    for (auto& x : f_.position)
-    {
-        x = settings_.periodic.wrap(x);
-    }
+    bounds_ = prepareParticles(f_, settings_);
+    hMax_ = bounds_.hMax;
     const std::size_t n = f_.size();
     p_.resize(n);
     c_.resize(n);
@@ -90,10 +31,12 @@ SPHSystem::SPHSystem(ParticleFields fields, const SolverSettings& settings)
 
 double SPHSystem::searchRadius() const
 {
-    // h_var: the pilot density needs h0, and h may grow a little in a step;
-    // 5 % slack spares a second cell build in most steps.
-    return settings_.variableSmoothingLength ? 1.05 * evaluator_->support() * std::max(hMax_, settings_.h0)
-                                             : evaluator_->support() * hMax_;
+    return searchRadiusFor(settings_, evaluator_->support(), hMax_);
+}
+
+std::string SPHSystem::backendName() const
+{
+    return "OpenMP, " + std::to_string(omp_get_max_threads()) + " threads";
 }
 
 void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho)
@@ -159,8 +102,7 @@ double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) c
 {
     if (!limits.adjust)
     {
-        limitedBy = "fixed";
-        return limits.fixedDeltaT;
+        return combineStepLimits(limits, 0, 0, 0, 0, limitedBy);
     }
     double dtForce = std::numeric_limits<double>::max(), dtAcoustic = dtForce;
     const int n = static_cast<int>(f_.size());
@@ -172,38 +114,12 @@ double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) c
         {
             continue;
         }
-        const double a = mag(ace_[s]);
-        if (a > 0)
-        {
-            dtForce = std::min(dtForce, std::sqrt(f_.h[s] / a));
-        }
-        dtAcoustic = std::min(dtAcoustic, f_.h[s] / (c_[s] + sigma_[s]));
+        const StepLimits l = particleStepLimits(f_.h[s], ace_[s], c_[s], sigma_[s]);
+        dtForce = std::min(dtForce, l.force);
+        dtAcoustic = std::min(dtAcoustic, l.acoustic);
     }
-    // Monaghan's force and acoustic limits (as DualSPHysics takes them), the
-    // viscous diffusion limit of Morris et al. 1997.
-    double dt = limits.maxCo * dtAcoustic;
-    limitedBy = "acoustic";
-    if (limits.maxCo * dtForce < dt)
-    {
-        dt = limits.maxCo * dtForce;
-        limitedBy = "force";
-    }
-    if (nuMax_ > 0)
-    {
-        double hMin = *std::min_element(f_.h.begin(), f_.h.end());
-        const double dtViscous = 0.125 * hMin * hMin / nuMax_;
-        if (dtViscous < dt)
-        {
-            dt = dtViscous;
-            limitedBy = "viscous";
-        }
-    }
-    if (limits.maxDeltaT < dt)
-    {
-        dt = limits.maxDeltaT;
-        limitedBy = "maxDeltaT";
-    }
-    return dt;
+    const double hMin = *std::min_element(f_.h.begin(), f_.h.end());
+    return combineStepLimits(limits, dtForce, dtAcoustic, hMin, bounds_.nuMax, limitedBy);
 }
 
 double SPHSystem::stableDeltaT(const TimeStepLimits& limits, std::string* limitedBy)
@@ -240,15 +156,7 @@ void SPHSystem::check(const std::vector<Vector>& x, const std::vector<Vector>& u
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        bool ok = std::isfinite(rho[s]) && rho[s] > 0;
-        for (int a = 0; a < 3 && ok; ++a)
-        {
-            ok = std::isfinite(x[s][a]) && std::isfinite(u[s][a]);
-            if (ok && !settings_.periodic.periodic[static_cast<std::size_t>(a)])
-            {
-                ok = x[s][a] >= allowedMin_[a] && x[s][a] <= allowedMax_[a];
-            }
-        }
+        const bool ok = !isBadState(x[s], u[s], rho[s], settings_.periodic, bounds_.allowedMin, bounds_.allowedMax);
         if (!ok)
         {
             bad = std::max(bad, i);
@@ -259,28 +167,7 @@ void SPHSystem::check(const std::vector<Vector>& x, const std::vector<Vector>& u
         return;
     }
     const std::size_t s = static_cast<std::size_t>(bad);
-    std::string what;
-    if (!(std::isfinite(rho[s]) && rho[s] > 0))
-    {
-        what = "density " + formatScalar(rho[s]);
-    }
-    else if (!(std::isfinite(u[s].x) && std::isfinite(u[s].y) && std::isfinite(u[s].z)))
-    {
-        what = "velocity " + str(u[s]);
-    }
-    else if (!(std::isfinite(x[s].x) && std::isfinite(x[s].y) && std::isfinite(x[s].z)))
-    {
-        what = "position " + str(x[s]);
-    }
-    else
-    {
-        what = "position " + str(x[s]) + ", outside the box " + str(allowedMin_) + " - " + str(allowedMax_)
-            + " it may reach";
-    }
-    throw FatalError("Particle " + std::to_string(bad) + " (" + kindName(static_cast<ParticleKind>(f_.kind[s]))
-                     + ", phase " + f_.phaseNames[static_cast<std::size_t>(f_.phase[s])] + ", at "
-                     + str(f_.position[s]) + " at the start of the step) has " + what
-                     + " after the step. Reduce maxCo or deltaT, or check the set-up.");
+    throw FatalError(badParticleMessage(f_, settings_, s, x[s], u[s], rho[s], bounds_));
 }
 
 static RateInputs geometryInputs(const ParticleFields& f)
@@ -297,8 +184,6 @@ static RateInputs geometryInputs(const ParticleFields& f)
     return in;
 }
 
-static bool isFluid(int k) { return k == static_cast<int>(ParticleKind::fluid); }
-
 void SPHSystem::updateSmoothingLength()
 {
     const int n = static_cast<int>(f_.size());
@@ -309,7 +194,7 @@ void SPHSystem::updateSmoothingLength()
 #pragma omp parallel for reduction(+ : sumLog, nFluid) schedule(static)
     for (int i = 0; i < n; ++i)
     {
-        if (isFluid(f_.kind[static_cast<std::size_t>(i)]))
+        if (isFluidKind(f_.kind[static_cast<std::size_t>(i)]))
         {
             sumLog += std::log(rhoHat_[static_cast<std::size_t>(i)]);
             ++nFluid;
@@ -325,7 +210,7 @@ void SPHSystem::updateSmoothingLength()
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        if (isFluid(f_.kind[s]))
+        if (isFluidKind(f_.kind[s]))
         {
             f_.h[s] = bandwidthFactor(settings_.smoothingLengthCoeffs, rhoHat_[s], logG) * settings_.h0;  // eq. 20
         }
@@ -353,7 +238,7 @@ void SPHSystem::shiftingGradient()
 
 Vector SPHSystem::shift(std::size_t s, double dt) const
 {
-    if (!settings_.shifting || !isFluid(f_.kind[s]))
+    if (!settings_.shifting || !isFluidKind(f_.kind[s]))
     {
         return Vector();
     }
@@ -378,16 +263,9 @@ StepReport SPHSystem::step(long index, const TimeStepLimits& limits, const std::
 StepReport SPHSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
 {
     evaluate(f_.position, f_.U, f_.rho);
-    StepReport report;
-    const double dt = deltaT(limits, report.limitedBy);
-    const double adjusted = adjust(dt);
-    if (adjusted < 0.99 * dt)
-    {
-        // Only a real shortening is named: spreading steps evenly trims each by far less.
-        report.limitedBy = "write time";
-    }
-    report.deltaT = std::min(dt, adjusted);
-    return report;
+    std::string limitedBy;
+    const double dt = deltaT(limits, limitedBy);
+    return adjustedStep(dt, limitedBy, adjust);
 }
 
 StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
@@ -401,43 +279,30 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
     xHalf_.resize(f_.size());
     uHalf_.resize(f_.size());
     rhoHalf_.resize(f_.size());
-    const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const bool fluid = isFluid(f_.kind[s]);
-        uHalf_[s] = fluid ? f_.U[s] + half * ace_[s] : f_.U[s];
-        rhoHalf_[s] = (fluid || dynamicWalls) ? f_.rho[s] + half * arho_[s] : f_.rho[s];
-        xHalf_[s] = settings_.periodic.wrap(f_.position[s] + half * f_.U[s]);
+        const ParticleUpdate r = symplecticPredictor(isFluidKind(f_.kind[s]), dynamicWalls, dt, f_.position[s], f_.U[s],
+                                                     f_.rho[s], ace_[s], arho_[s], settings_.periodic);
+        xHalf_[s] = r.x;
+        uHalf_[s] = r.u;
+        rhoHalf_[s] = r.rho;
     }
     evaluate(xHalf_, uHalf_, rhoHalf_);
 
-    // Corrector (DualSPHysics' form): v from the half-step rates, x with the
-    // mean velocity, rho by the exact solution of a linear rate.
     resizeNewState();
     const PhaseTable& phases = settings_.phases;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const bool fluid = isFluid(f_.kind[s]);
-        if (fluid || dynamicWalls)
-        {
-            const double eps = -arho_[s] / rhoHalf_[s] * dt;
-            rhoNew_[s] = f_.rho[s] * (2 - eps) / (2 + eps);
-            if (!fluid)
-            {
-                // Keeps walls from drawing fluid in (as DualSPHysics does).
-                rhoNew_[s] = std::max(rhoNew_[s], phases[f_.phase[s]].rho0);
-            }
-        }
-        else
-        {
-            rhoNew_[s] = rhoHalf_[s];  // no-slip walls: the extrapolated density
-        }
-        uNew_[s] = fluid ? f_.U[s] + dt * ace_[s] : f_.U[s];
-        xNew_[s] = settings_.periodic.wrap(f_.position[s] + (0.5 * dt) * (f_.U[s] + uNew_[s]) + shift(s, dt));
+        const ParticleUpdate r = symplecticCorrector(isFluidKind(f_.kind[s]), dynamicWalls, dt, phases[f_.phase[s]].rho0,
+                                                     f_.position[s], f_.U[s], f_.rho[s], rhoHalf_[s], ace_[s], arho_[s],
+                                                     shift(s, dt), settings_.periodic);
+        xNew_[s] = r.x;
+        uNew_[s] = r.u;
+        rhoNew_[s] = r.rho;
     }
     acceptNewState(nullptr, nullptr);
     return report;
@@ -453,37 +318,20 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     // Every verletCorrectorInterval steps an Euler step decouples the two
     // leapfrog levels (Monaghan 1994; DualSPHysics' VerletSteps).
     const bool euler = index % settings_.verletCorrectorInterval == 0;
-    std::vector<Vector>& uPrev = f_.extraVectors[verletPrevU];
-    std::vector<double>& rhoPrev = f_.extraScalars[verletPrevRho];
+    std::vector<Vector>& uPrev = f_.extraVectors[verletPreviousVelocityName()];
+    std::vector<double>& rhoPrev = f_.extraScalars[verletPreviousDensityName()];
     resizeNewState();
     const PhaseTable& phases = settings_.phases;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const bool fluid = isFluid(f_.kind[s]);
-        if (fluid)
-        {
-            uNew_[s] = (euler ? f_.U[s] : uPrev[s]) + (euler ? dt : 2 * dt) * ace_[s];
-            xNew_[s] = settings_.periodic.wrap(f_.position[s] + dt * f_.U[s] + (0.5 * dt * dt) * ace_[s] + shift(s, dt));  // eq. 15
-        }
-        else
-        {
-            uNew_[s] = f_.U[s];
-            xNew_[s] = settings_.periodic.wrap(f_.position[s] + dt * f_.U[s]);
-        }
-        if (fluid || dynamicWalls)
-        {
-            rhoNew_[s] = (euler ? f_.rho[s] : rhoPrev[s]) + (euler ? dt : 2 * dt) * arho_[s];
-            if (!fluid)
-            {
-                rhoNew_[s] = std::max(rhoNew_[s], phases[f_.phase[s]].rho0);
-            }
-        }
-        else
-        {
-            rhoNew_[s] = f_.rho[s];
-        }
+        const ParticleUpdate r = verletUpdate(isFluidKind(f_.kind[s]), dynamicWalls, euler, dt, phases[f_.phase[s]].rho0,
+                                              f_.position[s], f_.U[s], f_.rho[s], uPrev[s], rhoPrev[s], ace_[s],
+                                              arho_[s], shift(s, dt), settings_.periodic);
+        xNew_[s] = r.x;
+        uNew_[s] = r.u;
+        rhoNew_[s] = r.rho;
     }
     acceptNewState(&uPrev, &rhoPrev);
     return report;
@@ -511,14 +359,7 @@ void SPHSystem::acceptNewState(std::vector<Vector>* uPrevious, std::vector<doubl
 
 ParticleFields SPHSystem::fieldsForWrite() const
 {
-    ParticleFields out = f_;
-    const PhaseTable& phases = settings_.phases;
-    for (std::size_t i = 0; i < out.size(); ++i)
-    {
-        const PhaseConstants& ph = phases[out.phase[i]];
-        out.p[i] = TaitEquationOfState(ph.rho0, ph.gamma, ph.B).pressure(out.rho[i]);
-    }
-    return out;
+    return withPressureFromDensity(f_, settings_);
 }
 
 } // namespace sph

@@ -3,9 +3,7 @@
 // interactions (through the RateEvaluator compiled for the case), body
 // forces, the time-step limits and the time schemes (symplectic, Verlet).
 #include "CellList.H"
-#include "ParticleFields.H"
-#include "RateEvaluator.H"
-#include "SolverSettings.H"
+#include "ParticleSystem.H"
 
 #include <functional>
 #include <memory>
@@ -15,21 +13,7 @@
 namespace sph
 {
 
-struct TimeStepLimits
-{
-    double maxCo = 0.2;
-    double maxDeltaT = 1e300;
-    bool adjust = true;
-    double fixedDeltaT = 0;  // when !adjust
-};
-
-struct StepReport
-{
-    double deltaT = 0;
-    std::string limitedBy;  // "acoustic", "force", "viscous", "maxDeltaT", "write time", "fixed"
-};
-
-class SPHSystem
+class SPHSystem final : public ParticleSystem
 {
 public:
     SPHSystem(ParticleFields fields, const SolverSettings& settings);
@@ -37,15 +21,16 @@ public:
     // Advances one step of the time scheme. adjustForWrite may shorten the
     // step so that it lands on a write time. Throws FatalError (the state
     // stays at the start of the step) on a NaN or a particle escaping.
-    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjustForWrite);
+    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjustForWrite) override;
 
-    const ParticleFields& fields() const { return f_; }
+    const ParticleFields& fields() const override { return f_; }
     // The fields as written: p from the equation of state, Verlet's previous level.
-    ParticleFields fieldsForWrite() const;
+    ParticleFields fieldsForWrite() const override;
 
-    const RateEvaluator& evaluator() const { return *evaluator_; }
+    const RateEvaluator& evaluator() const override { return *evaluator_; }
     const SolverSettings& settings() const { return settings_; }
-    std::size_t size() const { return f_.size(); }
+    std::size_t size() const override { return f_.size(); }
+    std::string backendName() const override;
 
     // The kernel support radius at the largest h.
     double searchRadius() const;
@@ -78,10 +63,9 @@ private:
     std::unique_ptr<RateEvaluator> evaluator_;
     CellList cells_;
     bool cellsMatchPositions_ = false;  // cells_ built for f_.position as it is now
+    SystemBounds bounds_;
     double hMax_ = 0;
     double cellRadius_ = 0;  // the radius cells_ was built for
-    double nuMax_ = 0;
-    Vector allowedMin_, allowedMax_;  // escape box in non-periodic directions
 
     // scratch for an evaluation
     std::vector<double> p_, c_;

@@ -8,6 +8,7 @@
 #include "reportUnusedKeys.H"
 #include "timeSelection.H"
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
@@ -70,6 +71,15 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
                                                        "a positive number of steps");
     const double progressInterval = controlDict.getCheckOrDefault<double>(
         "progressInterval", 10, [](const double& s) { return s > 0; }, "positive (seconds)");
+    // The backend: -device overrides controlDict's device (cpu, cuda, auto).
+    const std::string deviceName = args.found("device")
+        ? args.option("device")
+        : controlDict.getChoiceOrDefault("device", deviceNames(), "auto");
+    if (std::find(deviceNames().begin(), deviceNames().end(), deviceName) == deviceNames().end())
+    {
+        throw FatalError("-device " + deviceName + ": unknown device; valid devices: cpu cuda auto");
+    }
+    device_ = deviceFromName(deviceName);
     functions_ = makeFunctionObjects(controlDict);
     reportUnusedKeys(log_, controlDict);
 
@@ -87,7 +97,8 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
     lastDeltaT_ = state.deltaT > 0 ? state.deltaT : controls_.deltaT;
     lastWritten_ = start;
 
-    system_ = std::make_unique<SPHSystem>(std::move(fields), settings_);
+    system_ = makeParticleSystem(std::move(fields), settings_, device_);
+    log_ << "Backend: " << system_->backendName() << '\n';
     // Write times lie on multiples of writeInterval from time 0 and step 0,
     // so that a restart keeps the grid of the run it continues.
     schedule_ = std::make_unique<WriteSchedule>(controls_.writeControl, controls_.writeInterval, 0.0, 0L);
@@ -124,7 +135,8 @@ void SolverCase::printSummary(std::ostream& os) const
             os << ", " << kindName(static_cast<ParticleKind>(k)) << ' ' << byKind[static_cast<std::size_t>(k)];
         }
     }
-    os << "\nParticle loop compiled for: " << system_->evaluator().key().name() << "\n"
+    os << "\nBackend: " << system_->backendName() << "\n"
+       << "Particle loop compiled for: " << system_->evaluator().key().name() << "\n"
        << "Start time " << time_ << " (step " << index_ << "), end time " << controls_.endTime << "\n"
        << "Function objects: " << functions_.size() << "\n\n";
 }
@@ -310,6 +322,7 @@ void SolverCase::finish()
 {
     log_ << '\n';
     monitor_->printSummary(log_, stepsDone_);
+    log_ << system_->timingReport();
     log_ << "Last time written: " << lastWritten_ << "\n\nEnd\n";
 }
 

@@ -7,7 +7,7 @@
 // particle or a collapsing time step.
 #include "FunctionObject.H"
 #include "RunMonitor.H"
-#include "SPHSystem.H"
+#include "ParticleSystem.H"
 #include "SolverSettings.H"
 #include "TimeControls.H"
 #include "argList.H"
@@ -41,7 +41,7 @@ public:
 
     double time() const { return time_; }
     long index() const { return index_; }
-    const SPHSystem& system() const { return *system_; }
+    const ParticleSystem& system() const { return *system_; }
 
 private:
     void write(const char* why);
@@ -57,11 +57,12 @@ private:
     std::time_t controlDictMTime_ = 0;
     TimeControls controls_;
     SolverSettings settings_;
-    std::unique_ptr<SPHSystem> system_;
+    std::unique_ptr<ParticleSystem> system_;
     std::unique_ptr<WriteSchedule> schedule_;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
     std::unique_ptr<RunMonitor> monitor_;
     TimeStepLimits limits_;
+    DeviceChoice device_ = DeviceChoice::automatic;
 
     double time_ = 0;
     double timeCompensation_ = 0;  // Kahan summation: long runs land on write times

@@ -1,0 +1,850 @@
+// The CUDA backend: the particles live on the GPU for the whole run; the
+// step does there what SPHSystem does with OpenMP (cells, multiphase passes,
+// interactions, time scheme, reductions), through the same per-particle
+// functions. Only the time step (one number) and the check (one index) come
+// back each step; fields come back when they are written or sampled.
+#include "CellList.H"
+#include "CudaEvaluator.cuh"
+#include "CudaSystem.H"
+#include "DeviceArray.cuh"
+#include "ParticleKind.H"
+#include "ParticleShifting.H"
+#include "TaitEquationOfState.H"
+#include "TimeSchemeUpdates.H"
+#include "VariableSmoothingLength.H"
+#include "error.H"
+
+#include <cub/device/device_radix_sort.cuh>
+#include <thrust/binary_search.h>
+#include <thrust/execution_policy.h>
+#include <thrust/iterator/counting_iterator.h>
+#include <thrust/transform_reduce.h>
+
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace sph
+{
+
+namespace
+{
+
+constexpr int block = 256;
+
+int blocks(std::size_t n) { return static_cast<int>((n + block - 1) / block); }
+
+// ---- element-wise kernels ----------------------------------------------
+
+__global__ void cellKeysKernel(NeighbourGrid grid, const Vector* x, int n, unsigned* keys, int* index)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        keys[i] = static_cast<unsigned>(grid.cellOf(x[i]));
+        index[i] = i;
+    }
+}
+
+template<class T>
+__global__ void gatherKernel(const T* src, const int* order, int n, T* dst)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        dst[i] = src[order[i]];
+    }
+}
+
+__global__ void equationOfStateKernel(int n, const double* rho, const int* phase, const Vector* u, PhaseTable phases,
+                                      double* p, double* c, Vector* uViscous)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        const PhaseConstants& ph = phases[phase[i]];
+        const TaitEquationOfState eos(ph.rho0, ph.gamma, ph.B);
+        p[i] = eos.pressure(rho[i]);
+        c[i] = eos.soundSpeed(rho[i]);
+        uViscous[i] = u[i];
+    }
+}
+
+__global__ void bodyForceKernel(int n, const int* kind, Vector body, Vector* ace)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n && isFluidKind(kind[i]))
+    {
+        ace[i] += body;
+    }
+}
+
+__global__ void smoothingLengthKernel(int n, const int* kind, const double* rhoHat, SmoothingLengthCoefficients c,
+                                      double logG, double h0, double* h)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n && isFluidKind(kind[i]))
+    {
+        h[i] = bandwidthFactor(c, rhoHat[i], logG) * h0;  // eq. 20
+    }
+}
+
+struct ShiftInputs
+{
+    bool enabled = false;
+    ShiftingCoefficients coeffs;
+    const Vector* gradC = nullptr;
+    const double* divR = nullptr;
+    const Vector* normal = nullptr;  // null without the tangential option
+};
+
+__device__ Vector particleShift(const ShiftInputs& s, int i, bool fluid, double h, const Vector& u, double dt)
+{
+    if (!s.enabled || !fluid)
+    {
+        return Vector();
+    }
+    return shiftingDisplacement(s.coeffs, h, mag(u), dt, s.gradC[i], s.divR[i], s.normal ? s.normal[i] : Vector());
+}
+
+struct State
+{
+    Vector* x;
+    Vector* u;
+    double* rho;
+};
+
+struct ConstState
+{
+    const Vector* x;
+    const Vector* u;
+    const double* rho;
+};
+
+__global__ void predictorKernel(int n, bool dynamicWalls, double dt, ConstState s, const int* kind, const Vector* ace,
+                                const double* arho, PeriodicBox box, State out)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        const ParticleUpdate r = symplecticPredictor(isFluidKind(kind[i]), dynamicWalls, dt, s.x[i], s.u[i], s.rho[i],
+                                                     ace[i], arho[i], box);
+        out.x[i] = r.x;
+        out.u[i] = r.u;
+        out.rho[i] = r.rho;
+    }
+}
+
+__global__ void correctorKernel(int n, bool dynamicWalls, double dt, ConstState s, const double* rhoHalf,
+                                const int* kind, const int* phase, const double* h, PhaseTable phases,
+                                const Vector* ace, const double* arho, ShiftInputs shift, PeriodicBox box, State out)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        const bool fluid = isFluidKind(kind[i]);
+        const ParticleUpdate r = symplecticCorrector(fluid, dynamicWalls, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
+                                                     s.rho[i], rhoHalf[i], ace[i], arho[i],
+                                                     particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
+        out.x[i] = r.x;
+        out.u[i] = r.u;
+        out.rho[i] = r.rho;
+    }
+}
+
+__global__ void verletKernel(int n, bool dynamicWalls, bool euler, double dt, ConstState s, const Vector* uPrev,
+                             const double* rhoPrev, const int* kind, const int* phase, const double* h,
+                             PhaseTable phases, const Vector* ace, const double* arho, ShiftInputs shift,
+                             PeriodicBox box, State out)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        const bool fluid = isFluidKind(kind[i]);
+        const ParticleUpdate r = verletUpdate(fluid, dynamicWalls, euler, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
+                                              s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i],
+                                              particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
+        out.x[i] = r.x;
+        out.u[i] = r.u;
+        out.rho[i] = r.rho;
+    }
+}
+
+// ---- reductions (thrust over particle indices) ---------------------------
+
+struct Box
+{
+    Vector lo, hi;
+};
+
+struct BoxOf
+{
+    const Vector* x;
+    __host__ __device__ Box operator()(int i) const { return {x[i], x[i]}; }
+};
+
+struct BoxUnion
+{
+    __host__ __device__ Box operator()(const Box& a, const Box& b) const
+    {
+        Box r;
+        for (int k = 0; k < 3; ++k)
+        {
+            r.lo[k] = a.lo[k] < b.lo[k] ? a.lo[k] : b.lo[k];
+            r.hi[k] = a.hi[k] > b.hi[k] ? a.hi[k] : b.hi[k];
+        }
+        return r;
+    }
+};
+
+struct Limits
+{
+    double force, acoustic, hMin;
+};
+
+struct LimitsOf
+{
+    const int* kind;
+    const double* h;
+    const Vector* ace;
+    const double* c;
+    const double* sigma;
+    __host__ __device__ Limits operator()(int i) const
+    {
+        if (!isFluidKind(kind[i]))
+        {
+            return {DBL_MAX, DBL_MAX, h[i]};
+        }
+        const StepLimits l = particleStepLimits(h[i], ace[i], c[i], sigma[i]);
+        return {l.force, l.acoustic, h[i]};
+    }
+};
+
+struct LimitsMin
+{
+    __host__ __device__ Limits operator()(const Limits& a, const Limits& b) const
+    {
+        return {a.force < b.force ? a.force : b.force, a.acoustic < b.acoustic ? a.acoustic : b.acoustic,
+                a.hMin < b.hMin ? a.hMin : b.hMin};
+    }
+};
+
+struct LogSum
+{
+    double sum;
+    long count;
+};
+
+struct LogOf
+{
+    const int* kind;
+    const double* rhoHat;
+    __host__ __device__ LogSum operator()(int i) const
+    {
+        return isFluidKind(kind[i]) ? LogSum{log(rhoHat[i]), 1} : LogSum{0, 0};
+    }
+};
+
+struct LogAdd
+{
+    __host__ __device__ LogSum operator()(const LogSum& a, const LogSum& b) const
+    {
+        return {a.sum + b.sum, a.count + b.count};
+    }
+};
+
+struct ValueOf
+{
+    const double* v;
+    __host__ __device__ double operator()(int i) const { return v[i]; }
+};
+
+struct Max
+{
+    __host__ __device__ double operator()(double a, double b) const { return a > b ? a : b; }
+    __host__ __device__ int operator()(int a, int b) const { return a > b ? a : b; }
+};
+
+struct BadIndexOf
+{
+    ConstState s;
+    PeriodicBox box;
+    Vector lo, hi;
+    __host__ __device__ int operator()(int i) const
+    {
+        return isBadState(s.x[i], s.u[i], s.rho[i], box, lo, hi) ? i : -1;
+    }
+};
+
+// Accumulated GPU time per part of the step, from events recorded between
+// the parts and read once per step (after the step's own synchronisation),
+// so that measuring does not stall the queue.
+class PhaseTimer
+{
+public:
+    enum Part { neighbours, interactions, integration, nParts };
+
+    PhaseTimer() { start_ = take(); cudaEventRecord(start_); }
+    ~PhaseTimer()
+    {
+        for (cudaEvent_t e : pool_) cudaEventDestroy(e);
+        for (auto& m : marks_) cudaEventDestroy(m.first);
+        cudaEventDestroy(start_);
+    }
+
+    // The GPU work queued since the previous mark belongs to part p.
+    void mark(Part p)
+    {
+        cudaEvent_t e = take();
+        cudaEventRecord(e);
+        marks_.push_back({e, p});
+    }
+
+    // Adds up the step's parts (waits for the last mark).
+    void flush()
+    {
+        if (marks_.empty())
+        {
+            return;
+        }
+        cudaEventSynchronize(marks_.back().first);
+        cudaEvent_t last = start_;
+        for (auto& m : marks_)
+        {
+            float ms = 0;
+            cudaEventElapsedTime(&ms, last, m.first);
+            seconds_[m.second] += 1e-3 * ms;
+            last = m.first;
+        }
+        pool_.push_back(start_);
+        start_ = marks_.back().first;
+        marks_.pop_back();
+        for (auto& m : marks_) pool_.push_back(m.first);
+        marks_.clear();
+    }
+
+    double seconds(Part p) const { return seconds_[p]; }
+
+private:
+    cudaEvent_t take()
+    {
+        if (!pool_.empty())
+        {
+            cudaEvent_t e = pool_.back();
+            pool_.pop_back();
+            return e;
+        }
+        cudaEvent_t e;
+        cudaEventCreate(&e);
+        return e;
+    }
+
+    cudaEvent_t start_;
+    std::vector<std::pair<cudaEvent_t, Part>> marks_;
+    std::vector<cudaEvent_t> pool_;
+    double seconds_[nParts] = {0, 0, 0};
+};
+
+} // namespace
+
+bool cudaDevicePresent(std::string* why)
+{
+    int n = 0;
+    const cudaError_t e = cudaGetDeviceCount(&n);
+    if (e != cudaSuccess || n == 0)
+    {
+        if (why)
+        {
+            *why = e != cudaSuccess ? std::string("no usable CUDA device (") + cudaGetErrorString(e) + ")"
+                                    : std::string("no CUDA device found");
+        }
+        cudaGetLastError();  // clear the sticky error of a failed probe
+        return false;
+    }
+    return true;
+}
+
+class CudaSystem final : public ParticleSystem
+{
+public:
+    CudaSystem(ParticleFields fields, const SolverSettings& settings);
+    ~CudaSystem() override;
+
+    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust) override;
+    const ParticleFields& fields() const override;
+    ParticleFields fieldsForWrite() const override;
+    const RateEvaluator& evaluator() const override { return *hostEvaluator_; }
+    std::size_t size() const override { return n_; }
+    std::string backendName() const override { return backendName_; }
+    std::string timingReport() const override;
+
+private:
+    double searchRadius() const { return searchRadiusFor(settings_, hostEvaluator_->support(), hMax_); }
+    void buildCells(const Vector* x, double radius, bool reorder);
+    void reorder(const int* order);
+    void evaluate(const Vector* x, const Vector* u, double* rho);
+    StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+    void updateSmoothingLength();
+    void shiftingGradient();
+    ShiftInputs shiftInputs() const;
+    RateInputs inputs(const Vector* x, const Vector* u, const double* rho) const;
+    void check(const Vector* x, const Vector* u, const double* rho);
+    StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+    StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
+
+    SolverSettings settings_;
+    std::unique_ptr<RateEvaluator> hostEvaluator_;  // W and support for sampling; the key
+    std::unique_ptr<CudaEvaluator> evaluator_;
+    std::string backendName_;
+    SystemBounds bounds_;
+    std::size_t n_ = 0;
+    int ni_ = 0;
+    double hMax_ = 0;
+    double cellRadius_ = 0;
+    bool cellsMatchPositions_ = false;
+    NeighbourGrid grid_;
+
+    // the host copy of fields and what never changes on the GPU
+    mutable ParticleFields host_;
+    mutable bool hostCurrent_ = false;
+    std::vector<double> pressureAtStart_;  // as SPHSystem: p is only refreshed when written
+    std::map<std::string, std::vector<double>> extraScalars_;
+    std::map<std::string, std::vector<Vector>> extraVectors_;
+
+    // particle state, in cell order; order_: the particle's index at upload
+    DeviceArray<Vector> x_, u_;
+    DeviceArray<double> rho_, m_, h_;
+    DeviceArray<int> phase_, kind_, order_;
+    DeviceArray<Vector> uPrev_;
+    DeviceArray<double> rhoPrev_;
+    // neighbour search
+    DeviceArray<unsigned> keys_, keysSorted_;
+    DeviceArray<int> index_, sorted_, cellStart_;
+    DeviceArray<unsigned char> sortTemp_;
+    DeviceArray<Vector> gatherVector_;
+    DeviceArray<double> gatherScalar_;
+    DeviceArray<int> gatherInt_;
+    // evaluation and scheme scratch
+    DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
+    DeviceArray<Vector> uViscous_, ace_, gradC_, normal_;
+    DeviceArray<Vector> xHalf_, uHalf_, xNew_, uNew_;
+    DeviceArray<double> rhoHalf_, rhoNew_;
+
+    std::unique_ptr<PhaseTimer> timer_;
+    long steps_ = 0;
+};
+
+CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
+    : settings_(settings),
+      hostEvaluator_(makeRateEvaluator(settings.features)),
+      evaluator_(makeCudaEvaluator(settings.features))
+{
+    bounds_ = prepareParticles(fields, settings_);
+    hMax_ = bounds_.hMax;
+    n_ = fields.size();
+    if (n_ > static_cast<std::size_t>(INT32_MAX / 2))
+    {
+        throw FatalError("The CUDA backend indexes particles with int: " + std::to_string(n_) + " is too many");
+    }
+    ni_ = static_cast<int>(n_);
+
+    cudaDeviceProp prop;
+    int device = 0;
+    cudaCheck(cudaGetDevice(&device), "cudaGetDevice");
+    cudaCheck(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
+    std::ostringstream name;
+    name << "CUDA, " << prop.name << " (compute capability " << prop.major << '.' << prop.minor << ", "
+         << prop.totalGlobalMem / (1024 * 1024) << " MiB), kernels compiled for " << evaluator_->key().name();
+    backendName_ = name.str();
+
+    x_.upload(fields.position.data(), n_);
+    u_.upload(fields.U.data(), n_);
+    rho_.upload(fields.rho.data(), n_);
+    m_.upload(fields.mass.data(), n_);
+    h_.upload(fields.h.data(), n_);
+    phase_.upload(fields.phase.data(), n_);
+    kind_.upload(fields.kind.data(), n_);
+    std::vector<int> order(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        order[i] = static_cast<int>(i);
+    }
+    order_.upload(order.data(), n_);
+    if (settings_.timeScheme == TimeScheme::verlet)
+    {
+        uPrev_.upload(fields.extraVectors.at(verletPreviousVelocityName()).data(), n_);
+        rhoPrev_.upload(fields.extraScalars.at(verletPreviousDensityName()).data(), n_);
+        fields.extraVectors.erase(verletPreviousVelocityName());
+        fields.extraScalars.erase(verletPreviousDensityName());
+    }
+    pressureAtStart_ = fields.p;
+    extraScalars_ = fields.extraScalars;
+    extraVectors_ = fields.extraVectors;
+    for (auto* a : {&p_, &c_, &arho_, &sigma_, &rhoHalf_, &rhoNew_, &gatherScalar_})
+    {
+        a->resize(n_);
+    }
+    for (auto* a : {&uViscous_, &ace_, &xHalf_, &uHalf_, &xNew_, &uNew_, &gatherVector_})
+    {
+        a->resize(n_);
+    }
+    keys_.resize(n_);
+    keysSorted_.resize(n_);
+    index_.resize(n_);
+    sorted_.resize(n_);
+    gatherInt_.resize(n_);
+    host_ = std::move(fields);
+    timer_ = std::make_unique<PhaseTimer>();
+}
+
+CudaSystem::~CudaSystem() = default;
+
+// Cells for positions x: keys, a stable radix sort (cub), cell ranges by
+// binary search. reorder: the particles themselves are put in cell order.
+void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticles)
+{
+    cellRadius_ = radius;
+    const Box box = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                             thrust::counting_iterator<int>(ni_), BoxOf{x},
+                                             Box{Vector(DBL_MAX, DBL_MAX, DBL_MAX), Vector(-DBL_MAX, -DBL_MAX, -DBL_MAX)},
+                                             BoxUnion());
+    Vector lo = box.lo, hi = box.hi;
+    if (settings_.dimensions < 3)
+    {
+        lo.z = hi.z = 0;
+    }
+    const NeighbourGrid g = CellList::geometry(lo, hi, radius, settings_.periodic, settings_.dimensions);
+    const int nCells = g.n[0] * g.n[1] * g.n[2];
+    cellKeysKernel<<<blocks(n_), block>>>(g, x, ni_, keys_.data(), index_.data());
+    cudaCheck(cudaGetLastError(), "cell keys kernel");
+    int endBit = 1;
+    while (endBit < 32 && (1u << endBit) <= static_cast<unsigned>(nCells))
+    {
+        ++endBit;
+    }
+    std::size_t tempBytes = 0;
+    cub::DeviceRadixSort::SortPairs(nullptr, tempBytes, keys_.data(), keysSorted_.data(), index_.data(),
+                                    sorted_.data(), ni_, 0, endBit);
+    if (tempBytes > sortTemp_.size())
+    {
+        sortTemp_.resize(tempBytes);
+    }
+    cudaCheck(cub::DeviceRadixSort::SortPairs(sortTemp_.data(), tempBytes, keys_.data(), keysSorted_.data(),
+                                              index_.data(), sorted_.data(), ni_, 0, endBit),
+              "radix sort of the cell keys");
+    cellStart_.resize(static_cast<std::size_t>(nCells) + 1);
+    thrust::lower_bound(thrust::device, keysSorted_.data(), keysSorted_.data() + n_,
+                        thrust::counting_iterator<unsigned>(0),
+                        thrust::counting_iterator<unsigned>(static_cast<unsigned>(nCells) + 1), cellStart_.data());
+    grid_ = g;
+    grid_.cellStart = cellStart_.data();
+    if (reorderParticles)
+    {
+        reorder(sorted_.data());
+        grid_.sorted = nullptr;  // the particles are in cell order now
+    }
+    else
+    {
+        grid_.sorted = sorted_.data();
+    }
+}
+
+void CudaSystem::reorder(const int* order)
+{
+    for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_})
+    {
+        if (a->size() == n_)
+        {
+            gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherVector_.data());
+            a->swap(gatherVector_);
+        }
+    }
+    for (DeviceArray<double>* a : {&rho_, &m_, &h_, &rhoPrev_})
+    {
+        if (a->size() == n_)
+        {
+            gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherScalar_.data());
+            a->swap(gatherScalar_);
+        }
+    }
+    for (DeviceArray<int>* a : {&phase_, &kind_, &order_})
+    {
+        gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherInt_.data());
+        a->swap(gatherInt_);
+    }
+    cudaCheck(cudaGetLastError(), "reordering the particles");
+}
+
+RateInputs CudaSystem::inputs(const Vector* x, const Vector* u, const double* rho) const
+{
+    RateInputs in;
+    in.n = ni_;
+    in.x = x;
+    in.u = u;
+    in.rho = rho;
+    in.p = p_.data();
+    in.c = c_.data();
+    in.m = m_.data();
+    in.h = h_.data();
+    in.phase = phase_.data();
+    in.kind = kind_.data();
+    in.uViscous = uViscous_.data();
+    return in;
+}
+
+void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
+{
+    if (!(cellsMatchPositions_ && x == x_.data()))
+    {
+        buildCells(x, searchRadius(), false);
+        timer_->mark(PhaseTimer::neighbours);
+    }
+    cellsMatchPositions_ = false;
+    const PhaseTable& phases = settings_.phases;
+    equationOfStateKernel<<<blocks(n_), block>>>(ni_, rho, phase_.data(), u, phases, p_.data(), c_.data(),
+                                                 uViscous_.data());
+    cudaCheck(cudaGetLastError(), "equation of state kernel");
+    const RateInputs in = inputs(x, u, rho);
+    RateCoefficients k;
+    k.bodyAcceleration = settings_.g + settings_.bodyForce;
+    k.delta = settings_.densityDiffusionDelta;
+    k.hMax = hMax_;
+    if (settings_.features.boundary == BoundaryChoice::noSlip)
+    {
+        evaluator_->wallState(grid_, in, phases, k, WallOutputs{p_.data(), rho, uViscous_.data()});
+    }
+    evaluator_->rates(grid_, in, phases, k, RateOutputs{ace_.data(), arho_.data(), sigma_.data()});
+    bodyForceKernel<<<blocks(n_), block>>>(ni_, kind_.data(), settings_.g + settings_.bodyForce, ace_.data());
+    cudaCheck(cudaGetLastError(), "body force kernel");
+    timer_->mark(PhaseTimer::interactions);
+}
+
+StepReport CudaSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+{
+    evaluate(x_.data(), u_.data(), rho_.data());
+    std::string limitedBy;
+    double dt = 0;
+    if (limits.adjust)
+    {
+        const Limits l = thrust::transform_reduce(
+            thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(ni_),
+            LimitsOf{kind_.data(), h_.data(), ace_.data(), c_.data(), sigma_.data()},
+            Limits{DBL_MAX, DBL_MAX, DBL_MAX}, LimitsMin());
+        dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_.nuMax, limitedBy);
+    }
+    else
+    {
+        dt = combineStepLimits(limits, 0, 0, 0, 0, limitedBy);
+    }
+    return adjustedStep(dt, limitedBy, adjust);
+}
+
+void CudaSystem::updateSmoothingLength()
+{
+    rhoHat_.resize(n_);
+    evaluator_->pilotDensity(grid_, inputs(x_.data(), u_.data(), rho_.data()), settings_.h0, rhoHat_.data());
+    const LogSum s = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                              thrust::counting_iterator<int>(ni_), LogOf{kind_.data(), rhoHat_.data()},
+                                              LogSum{0, 0}, LogAdd());
+    if (s.count == 0)
+    {
+        return;
+    }
+    const double logG = s.sum / static_cast<double>(s.count);  // eq. 19
+    smoothingLengthKernel<<<blocks(n_), block>>>(ni_, kind_.data(), rhoHat_.data(), settings_.smoothingLengthCoeffs,
+                                                 logG, settings_.h0, h_.data());
+    cudaCheck(cudaGetLastError(), "smoothing length kernel");
+    hMax_ = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                     thrust::counting_iterator<int>(ni_), ValueOf{h_.data()}, 0.0, Max());
+    timer_->mark(PhaseTimer::interactions);
+    if (hostEvaluator_->support() * hMax_ > cellRadius_)
+    {
+        // h grew past the cells' slack: larger cells for the same positions.
+        buildCells(x_.data(), searchRadius(), false);
+        timer_->mark(PhaseTimer::neighbours);
+    }
+}
+
+void CudaSystem::shiftingGradient()
+{
+    gradC_.resize(n_);
+    divR_.resize(n_);
+    const bool tangential = settings_.shiftingCoeffs.tangentialAtInterface;
+    normal_.resize(tangential ? n_ : 0);
+    evaluator_->shiftingGradient(grid_, inputs(x_.data(), u_.data(), rho_.data()), hMax_, gradC_.data(), divR_.data(),
+                                 tangential ? normal_.data() : nullptr);
+    timer_->mark(PhaseTimer::interactions);
+}
+
+ShiftInputs CudaSystem::shiftInputs() const
+{
+    ShiftInputs s;
+    s.enabled = settings_.shifting;
+    s.coeffs = settings_.shiftingCoeffs;
+    s.gradC = gradC_.data();
+    s.divR = divR_.data();
+    s.normal = normal_.size() == n_ ? normal_.data() : nullptr;
+    return s;
+}
+
+void CudaSystem::check(const Vector* x, const Vector* u, const double* rho)
+{
+    const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                             thrust::counting_iterator<int>(ni_),
+                                             BadIndexOf{ConstState{x, u, rho}, settings_.periodic, bounds_.allowedMin,
+                                                        bounds_.allowedMax},
+                                             -1, Max());
+    if (bad < 0)
+    {
+        return;
+    }
+    const std::size_t s = static_cast<std::size_t>(bad);
+    Vector xs, us;
+    double rhos;
+    cudaCheck(cudaMemcpy(&xs, x + s, sizeof(Vector), cudaMemcpyDeviceToHost), "copy from the GPU");
+    cudaCheck(cudaMemcpy(&us, u + s, sizeof(Vector), cudaMemcpyDeviceToHost), "copy from the GPU");
+    cudaCheck(cudaMemcpy(&rhos, rho + s, sizeof(double), cudaMemcpyDeviceToHost), "copy from the GPU");
+    throw FatalError(badParticleMessage(fields(), settings_, s, xs, us, rhos, bounds_));
+}
+
+StepReport CudaSystem::step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+{
+    hostCurrent_ = false;
+    buildCells(x_.data(), searchRadius(), true);
+    cellsMatchPositions_ = true;
+    timer_->mark(PhaseTimer::neighbours);
+    if (settings_.variableSmoothingLength)
+    {
+        updateSmoothingLength();
+    }
+    if (settings_.shifting)
+    {
+        shiftingGradient();
+    }
+    const StepReport r = settings_.timeScheme == TimeScheme::symplectic ? symplectic(limits, adjust)
+                                                                        : verlet(index, limits, adjust);
+    timer_->flush();
+    ++steps_;
+    return r;
+}
+
+StepReport CudaSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+{
+    const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
+    const StepReport report = ratesAndDeltaT(limits, adjust);
+    const double dt = report.deltaT;
+    predictorKernel<<<blocks(n_), block>>>(ni_, dynamicWalls, dt, ConstState{x_.data(), u_.data(), rho_.data()},
+                                           kind_.data(), ace_.data(), arho_.data(), settings_.periodic,
+                                           State{xHalf_.data(), uHalf_.data(), rhoHalf_.data()});
+    cudaCheck(cudaGetLastError(), "predictor kernel");
+    timer_->mark(PhaseTimer::integration);
+    evaluate(xHalf_.data(), uHalf_.data(), rhoHalf_.data());
+    correctorKernel<<<blocks(n_), block>>>(ni_, dynamicWalls, dt, ConstState{x_.data(), u_.data(), rho_.data()},
+                                           rhoHalf_.data(), kind_.data(), phase_.data(), h_.data(), settings_.phases,
+                                           ace_.data(), arho_.data(), shiftInputs(), settings_.periodic,
+                                           State{xNew_.data(), uNew_.data(), rhoNew_.data()});
+    cudaCheck(cudaGetLastError(), "corrector kernel");
+    check(xNew_.data(), uNew_.data(), rhoNew_.data());
+    x_.swap(xNew_);
+    u_.swap(uNew_);
+    rho_.swap(rhoNew_);
+    timer_->mark(PhaseTimer::integration);
+    return report;
+}
+
+StepReport CudaSystem::verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+{
+    const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
+    const StepReport report = ratesAndDeltaT(limits, adjust);
+    const double dt = report.deltaT;
+    const bool euler = index % settings_.verletCorrectorInterval == 0;
+    verletKernel<<<blocks(n_), block>>>(ni_, dynamicWalls, euler, dt, ConstState{x_.data(), u_.data(), rho_.data()},
+                                        uPrev_.data(), rhoPrev_.data(), kind_.data(), phase_.data(), h_.data(),
+                                        settings_.phases, ace_.data(), arho_.data(), shiftInputs(), settings_.periodic,
+                                        State{xNew_.data(), uNew_.data(), rhoNew_.data()});
+    cudaCheck(cudaGetLastError(), "Verlet kernel");
+    check(xNew_.data(), uNew_.data(), rhoNew_.data());
+    uPrev_.swap(u_);  // the level now current becomes the previous one
+    rhoPrev_.swap(rho_);
+    x_.swap(xNew_);
+    u_.swap(uNew_);
+    rho_.swap(rhoNew_);
+    timer_->mark(PhaseTimer::integration);
+    return report;
+}
+
+const ParticleFields& CudaSystem::fields() const
+{
+    if (hostCurrent_)
+    {
+        return host_;
+    }
+    x_.download(host_.position.data());
+    u_.download(host_.U.data());
+    rho_.download(host_.rho.data());
+    m_.download(host_.mass.data());
+    h_.download(host_.h.data());
+    phase_.download(host_.phase.data());
+    kind_.download(host_.kind.data());
+    std::vector<int> order(n_);
+    order_.download(order.data());
+    for (std::size_t k = 0; k < n_; ++k)
+    {
+        host_.p[k] = pressureAtStart_[static_cast<std::size_t>(order[k])];
+    }
+    for (const auto& [name, values] : extraScalars_)
+    {
+        std::vector<double>& v = host_.extraScalars[name];
+        for (std::size_t k = 0; k < n_; ++k) v[k] = values[static_cast<std::size_t>(order[k])];
+    }
+    for (const auto& [name, values] : extraVectors_)
+    {
+        std::vector<Vector>& v = host_.extraVectors[name];
+        for (std::size_t k = 0; k < n_; ++k) v[k] = values[static_cast<std::size_t>(order[k])];
+    }
+    if (settings_.timeScheme == TimeScheme::verlet)
+    {
+        std::vector<Vector>& up = host_.extraVectors[verletPreviousVelocityName()];
+        std::vector<double>& rp = host_.extraScalars[verletPreviousDensityName()];
+        up.resize(n_);
+        rp.resize(n_);
+        uPrev_.download(up.data());
+        rhoPrev_.download(rp.data());
+    }
+    hostCurrent_ = true;
+    return host_;
+}
+
+ParticleFields CudaSystem::fieldsForWrite() const
+{
+    return withPressureFromDensity(fields(), settings_);
+}
+
+std::string CudaSystem::timingReport() const
+{
+    const double total = timer_->seconds(PhaseTimer::neighbours) + timer_->seconds(PhaseTimer::interactions)
+        + timer_->seconds(PhaseTimer::integration);
+    if (steps_ == 0 || total <= 0)
+    {
+        return "";
+    }
+    std::ostringstream os;
+    os.precision(3);
+    os << "GPU time per step (" << steps_ << " steps, " << n_ << " particles): " << 1e3 * total / steps_ << " ms = "
+       << "neighbour search " << 100 * timer_->seconds(PhaseTimer::neighbours) / total << " %, interactions "
+       << 100 * timer_->seconds(PhaseTimer::interactions) / total << " %, integration and reductions "
+       << 100 * timer_->seconds(PhaseTimer::integration) / total << " %; "
+       << static_cast<double>(n_) * steps_ / total << " particle-steps/s\n";
+    return os.str();
+}
+
+std::unique_ptr<ParticleSystem> makeCudaSystem(ParticleFields fields, const SolverSettings& settings)
+{
+    return std::make_unique<CudaSystem>(std::move(fields), settings);
+}
+
+} // namespace sph

@@ -1,0 +1,91 @@
+#pragma once
+// A typed buffer in GPU memory (RAII), and the one check of CUDA calls:
+// an error becomes a FatalError naming the call.
+#include "error.H"
+
+#include <cuda_runtime.h>
+#include <string>
+#include <utility>
+
+namespace sph
+{
+
+inline void cudaCheck(cudaError_t e, const char* what)
+{
+    if (e != cudaSuccess)
+    {
+        throw FatalError(std::string("CUDA: ") + what + ": " + cudaGetErrorString(e));
+    }
+}
+
+template<class T>
+class DeviceArray
+{
+public:
+    DeviceArray() = default;
+    explicit DeviceArray(std::size_t n) { resize(n); }
+    ~DeviceArray() { release(); }
+    DeviceArray(const DeviceArray&) = delete;
+    DeviceArray& operator=(const DeviceArray&) = delete;
+    DeviceArray(DeviceArray&& o) noexcept : p_(o.p_), n_(o.n_) { o.p_ = nullptr; o.n_ = 0; }
+
+    // Contents are not kept.
+    void resize(std::size_t n)
+    {
+        if (n == n_)
+        {
+            return;
+        }
+        release();
+        if (n > 0)
+        {
+            cudaCheck(cudaMalloc(reinterpret_cast<void**>(&p_), n * sizeof(T)),
+                      ("allocating " + std::to_string(n * sizeof(T)) + " bytes").c_str());
+        }
+        n_ = n;
+    }
+
+    void upload(const T* host, std::size_t n)
+    {
+        resize(n);
+        cudaCheck(cudaMemcpy(p_, host, n * sizeof(T), cudaMemcpyHostToDevice), "copy to the GPU");
+    }
+
+    void download(T* host) const
+    {
+        cudaCheck(cudaMemcpy(host, p_, n_ * sizeof(T), cudaMemcpyDeviceToHost), "copy from the GPU");
+    }
+
+    T element(std::size_t i) const
+    {
+        T v;
+        cudaCheck(cudaMemcpy(&v, p_ + i, sizeof(T), cudaMemcpyDeviceToHost), "copy from the GPU");
+        return v;
+    }
+
+    void swap(DeviceArray& o) noexcept
+    {
+        std::swap(p_, o.p_);
+        std::swap(n_, o.n_);
+    }
+
+    T* data() { return p_; }
+    const T* data() const { return p_; }
+    std::size_t size() const { return n_; }
+
+private:
+    void release()
+    {
+        if (p_)
+        {
+            cudaFree(p_);
+        }
+        p_ = nullptr;
+        n_ = 0;
+    }
+
+    T* p_ = nullptr;
+    std::size_t n_ = 0;
+};
+
+} // namespace sph

@@ -1,0 +1,148 @@
+#pragma once
+// The cell grid of the neighbour search as plain values and pointers, so
+// that the OpenMP loops (through CellList) and the CUDA kernels (through the
+// device arrays) walk neighbours with the same code: particles sorted by
+// cell, cellStart[c] .. cellStart[c + 1] the range of cell c, periodic
+// directions wrapped over whole cells with the image offset applied.
+// (std::array's constexpr members serve device code under nvcc's
+// --expt-relaxed-constexpr, which the CUDA build sets.)
+#include "Vector.H"
+
+#include <array>
+#include <cmath>
+
+namespace sph
+{
+
+struct PeriodicBox
+{
+    std::array<bool, 3> periodic{{false, false, false}};
+    Vector min, max;  // the period along each periodic axis
+
+    SPH_HD Vector length() const { return max - min; }
+    SPH_HD bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
+    // Brings a position back into [min, max) along the periodic axes.
+    SPH_HD Vector wrap(Vector x) const
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            if (periodic[a])
+            {
+                const double L = max[a] - min[a];
+                if (x[a] < min[a])
+                {
+                    x[a] += L * std::ceil((min[a] - x[a]) / L);
+                }
+                else if (x[a] >= max[a])
+                {
+                    x[a] -= L * std::floor((x[a] - min[a]) / L);
+                }
+                if (x[a] >= max[a])  // round-off at the upper end
+                {
+                    x[a] = min[a];
+                }
+            }
+        }
+        return x;
+    }
+};
+
+struct NeighbourGrid
+{
+    int n[3] = {1, 1, 1};
+    double size[3] = {1, 1, 1};
+    Vector origin;
+    PeriodicBox box;
+    int dims = 3;
+    const int* cellStart = nullptr;  // nCells + 1 entries
+    const int* sorted = nullptr;     // particle of sorted slot k; nullptr: the identity
+
+    SPH_HD int cellCoordinate(double xa, int a) const
+    {
+        const int k = static_cast<int>(std::floor((xa - origin[a]) / size[a]));
+        return k < 0 ? 0 : (k >= n[a] ? n[a] - 1 : k);
+    }
+
+    SPH_HD int cellOf(const Vector& x) const
+    {
+        return (cellCoordinate(x.z, 2) * n[1] + cellCoordinate(x.y, 1)) * n[0] + cellCoordinate(x.x, 0);
+    }
+
+    // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
+    // rij = x_i - x_j with the periodic image offset applied.
+    template<class F>
+    SPH_HD void forEachNeighbour(int i, const Vector& xi, const Vector* x, double radius, F&& f) const
+    {
+        const int c[3] = {cellCoordinate(xi.x, 0), cellCoordinate(xi.y, 1), cellCoordinate(xi.z, 2)};
+        const double r2max = radius * radius;
+        const Vector L = box.length();
+        const int dz = dims == 3 ? 1 : 0;
+        for (int oz = -dz; oz <= dz; ++oz)
+        {
+            int cz = c[2] + oz;
+            double sz = 0;
+            if (cz < 0 || cz >= n[2])
+            {
+                if (!box.periodic[2]) continue;
+                sz = cz < 0 ? -L.z : L.z;
+                cz = cz < 0 ? cz + n[2] : cz - n[2];
+            }
+            for (int oy = -1; oy <= 1; ++oy)
+            {
+                int cy = c[1] + oy;
+                double sy = 0;
+                if (cy < 0 || cy >= n[1])
+                {
+                    if (!box.periodic[1]) continue;
+                    sy = cy < 0 ? -L.y : L.y;
+                    cy = cy < 0 ? cy + n[1] : cy - n[1];
+                }
+                // The three cells along x of a row that does not wrap are
+                // contiguous in cell order: one range, as DualSPHysics walks them.
+                const int row = (cz * n[1] + cy) * n[0];
+                const int x0 = c[0] - 1, x1 = c[0] + 1;
+                if (!box.periodic[0] || (x0 >= 0 && x1 < n[0]))
+                {
+                    const int lo = x0 < 0 ? 0 : x0, hi = x1 >= n[0] ? n[0] - 1 : x1;
+                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max, f);
+                    continue;
+                }
+                for (int ox = -1; ox <= 1; ++ox)
+                {
+                    int cx = c[0] + ox;
+                    double sx = 0;
+                    if (cx < 0 || cx >= n[0])
+                    {
+                        sx = cx < 0 ? -L.x : L.x;
+                        cx = cx < 0 ? cx + n[0] : cx - n[0];
+                    }
+                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz), r2max, f);
+                }
+            }
+        }
+    }
+
+private:
+    // The image of a cell beyond the period: its particles sit at x_j + shift.
+    template<class F>
+    SPH_HD void visitRange(int i, const Vector& xi, const Vector* x, int begin, int end, const Vector& shift,
+                           double r2max, F& f) const
+    {
+        for (int k = begin; k < end; ++k)
+        {
+            const int j = sorted ? sorted[k] : k;
+            if (j == i)
+            {
+                continue;
+            }
+            const Vector rij = xi - (x[j] + shift);
+            const double r2 = magSqr(rij);
+            if (r2 < r2max)
+            {
+                f(j, rij, r2);
+            }
+        }
+    }
+};
+
+} // namespace sph

@@ -1,0 +1,228 @@
+#pragma once
+// The particle interactions for one particle i, templated on the enabled
+// terms (Features) and written once for both backends: the OpenMP loops
+// (RateEvaluatorImpl, DistributionPasses) call them for each i on the host,
+// the CUDA kernels (backends/cuda) for each i in a thread. Each pair term is
+// a small function of its own header; these functions only decide which
+// ones a combination calls.
+#include "ArtificialViscosity.H"
+#include "ContinuityTerm.H"
+#include "DensityDiffusionTerm.H"
+#include "InteractionFeatures.H"
+#include "LaminarViscosity.H"
+#include "NeighbourGrid.H"
+#include "NoSlipWall.H"
+#include "ParticleKind.H"
+#include "ParticleRates.H"
+#include "ParticleShifting.H"
+#include "PressureTerm.H"
+#include "TaitEquationOfState.H"
+#include "VariableSmoothingLength.H"
+
+#include <cmath>
+
+namespace sph
+{
+
+// No-slip walls (Adami et al. 2012): pressure, density and viscous velocity
+// of wall particle i from the fluid around it.
+template<class F>
+SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
+                        const RateCoefficients& k, WallOutputs& out)
+{
+    using K = typename F::Kernel;
+    if (!isBoundaryKind(in.kind[i]))
+    {
+        return;
+    }
+    double sumW = 0, sumP = 0;
+    Vector sumRhoR, sumU;
+    grid.forEachNeighbour(i, in.x[i], in.x, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+        if (isBoundaryKind(in.kind[j]))
+        {
+            return;
+        }
+        const double hij = 0.5 * (in.h[i] + in.h[j]);
+        const double w = K::W(std::sqrt(r2), hij);
+        sumW += w;
+        sumP += in.p[j] * w;
+        sumRhoR += (in.rho[j] * w) * rij;
+        sumU += w * in.u[j];
+    });
+    const PhaseConstants& ph = phases[in.phase[i]];
+    if (sumW > 0)
+    {
+        // Adami et al. 2012, eq. 27: the fluid pressure carried to the
+        // wall particle along the body force (walls do not accelerate).
+        double pw = (sumP + dot(k.bodyAcceleration, sumRhoR)) / sumW;
+        pw = pw > -0.99 * ph.B ? pw : -0.99 * ph.B;
+        out.p[i] = pw;
+        out.rho[i] = TaitEquationOfState(ph.rho0, ph.gamma, ph.B).density(pw);
+        out.uViscous[i] = noSlipWallVelocity(in.u[i], sumU / sumW);
+    }
+    else
+    {
+        out.p[i] = 0;
+        out.rho[i] = ph.rho0;
+        out.uViscous[i] = in.u[i];
+    }
+}
+
+// dv/dt (without body forces), drho/dt and the time-step sigma of particle i.
+template<class F>
+SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
+                            const RateCoefficients& k, RateOutputs& out)
+{
+    using K = typename F::Kernel;
+    const bool iWall = isBoundaryKind(in.kind[i]);
+    if (iWall && F::boundary == BoundaryChoice::noSlip)
+    {
+        out.ace[i] = Vector();
+        out.arho[i] = 0;
+        out.sigma[i] = 0;
+        return;
+    }
+    const Vector xi = in.x[i];
+    const Vector ui = in.u[i];
+    const double rhoi = in.rho[i], pi = in.p[i], ci = in.c[i], hi = in.h[i];
+    const int phi = in.phase[i];
+    const PhaseConstants& phasei = phases[phi];
+    Vector acc, accViscous;
+    double drho = 0, sigma = 0, moment = 0;
+
+    grid.forEachNeighbour(i, xi, in.x, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+        const double hij = 0.5 * (hi + in.h[j]);
+        const double r = std::sqrt(r2);
+        if (r >= K::support * hij)
+        {
+            return;
+        }
+        const Vector gradW = K::gradFactor(r, hij) * rij;
+        const bool jWall = isBoundaryKind(in.kind[j]);
+        const Vector vij = ui - in.u[j];
+        const double continuity = F::momentum == MomentumChoice::multiphase
+            ? continuityTermVolume(rhoi, in.m[j], in.rho[j], vij, gradW)
+            : continuityTerm(in.m[j], vij, gradW);
+        if (iWall)
+        {
+            // Dynamic boundary particles (Crespo et al. 2007): their density
+            // follows the continuity equation with the fluid around them.
+            if (!jWall)
+            {
+                drho += continuity;
+            }
+            return;
+        }
+        drho += continuity;
+        if constexpr (F::diffusion != DiffusionChoice::none)
+        {
+            if (!jWall && in.phase[j] == phi)
+            {
+                double drhoji = in.rho[j] - rhoi;
+                if constexpr (F::diffusion == DiffusionChoice::fourtakas)
+                {
+                    drhoji -= hydrostaticDensityDifference(phasei.rho0, phasei.B, phasei.gamma,
+                                                           -dot(k.bodyAcceleration, rij));
+                }
+                drho += densityDiffusionTerm(k.delta * hij * phasei.c0, drhoji, in.m[j], in.rho[j], rij, r2, hij,
+                                             gradW);
+            }
+        }
+        double viscousPi = 0;
+        if constexpr (!F::laminar)
+        {
+            const double alpha = 0.5 * (phasei.alpha + phases[in.phase[j]].alpha);
+            viscousPi = artificialViscosityPi(alpha, hij, ci, in.c[j], rhoi, in.rho[j], vij, rij, r2);
+        }
+        if constexpr (F::momentum == MomentumChoice::standard)
+        {
+            acc += pressureTermStandard(in.m[j], pi, rhoi, in.p[j], in.rho[j], viscousPi, gradW);
+        }
+        else
+        {
+            acc += pressureTermMultiphase(in.m[j], pi, rhoi, in.p[j], in.rho[j], viscousPi, gradW);
+        }
+        if constexpr (F::laminar)
+        {
+            // A wall takes the viscosity of the fluid it touches.
+            const double muj = jWall ? phasei.mu : phases[in.phase[j]].mu;
+            const double mubar = interfaceViscosity<F::mean>(phasei.mu, muj);
+            const Vector uj = jWall ? in.uViscous[j] : in.u[j];
+            accViscous += laminarViscosityTerm(in.m[j], mubar, rhoi, in.rho[j], hij, rij, r2, gradW, ui - uj);
+            if constexpr (F::laplacianCorrection)
+            {
+                moment += laplacianMoment(in.m[j] / in.rho[j], hij, rij, r2, gradW);
+            }
+        }
+        const double s = std::fabs(hij * dot(vij, rij) / (r2 + 0.01 * hij * hij));
+        sigma = s > sigma ? s : sigma;
+    });
+    if constexpr (F::laplacianCorrection)
+    {
+        if (moment < 0)
+        {
+            accViscous *= -F::dim / moment;
+        }
+    }
+    acc += accViscous;
+    out.ace[i] = iWall ? Vector() : acc;
+    out.arho[i] = drho;
+    out.sigma[i] = sigma;
+}
+
+// Variable smoothing length: the pilot density (eq. 17) of fluid particle i
+// (walls and all kinds count as neighbours); 0 for the others.
+template<class K>
+SPH_HD double pilotDensityOf(int i, const NeighbourGrid& grid, const RateInputs& in, double h0)
+{
+    if (!isFluidKind(in.kind[i]))
+    {
+        return 0;
+    }
+    double sum = pilotDensityTerm(in.m[i], K::W(0, h0));
+    grid.forEachNeighbour(i, in.x[i], in.x, K::support * h0, [&](int j, const Vector&, double r2) {
+        sum += pilotDensityTerm(in.m[j], K::W(std::sqrt(r2), h0));
+    });
+    return sum;
+}
+
+struct ShiftingGradient
+{
+    Vector gradC;
+    double divR = 0;
+    Vector normal;  // towards the other phase
+};
+
+// Shifting: grad C (eq. 16), div r and the interface normal of fluid
+// particle i with the pair mean h; zeros for the others.
+template<class K>
+SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const RateInputs& in, double hMax,
+                                           bool withNormal)
+{
+    ShiftingGradient s;
+    if (!isFluidKind(in.kind[i]))
+    {
+        return s;
+    }
+    const double hi = in.h[i];
+    const int phi = in.phase[i];
+    grid.forEachNeighbour(i, in.x[i], in.x, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const double hij = 0.5 * (hi + in.h[j]);
+        const double r = std::sqrt(r2);
+        if (r >= K::support * hij)
+        {
+            return;
+        }
+        const Vector gradW = K::gradFactor(r, hij) * rij;
+        const double Vj = in.m[j] / in.rho[j];
+        s.gradC += concentrationGradientTerm(Vj, gradW);
+        s.divR += positionDivergenceTerm(Vj, rij, gradW);
+        if (withNormal)
+        {
+            s.normal += interfaceNormalTerm(Vj, isFluidKind(in.kind[j]) && in.phase[j] != phi, gradW);
+        }
+    });
+    return s;
+}
+
+} // namespace sph

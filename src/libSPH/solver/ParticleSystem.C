@@ -1,0 +1,217 @@
+#include "ParticleSystem.H"
+#include "ParticleKind.H"
+#include "SPHSystem.H"
+#include "TaitEquationOfState.H"
+#include "error.H"
+#include "numberFormat.H"
+#ifdef SPH_HAVE_CUDA
+#include "CudaSystem.H"
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sph
+{
+
+static const char* const verletPrevU = "UPrev";
+static const char* const verletPrevRho = "rhoPrev";
+
+const std::vector<std::string>& deviceNames()
+{
+    static const std::vector<std::string> names{"cpu", "cuda", "auto"};
+    return names;
+}
+
+DeviceChoice deviceFromName(const std::string& name)
+{
+    if (name == "cpu") return DeviceChoice::cpu;
+    if (name == "cuda") return DeviceChoice::cuda;
+    if (name == "auto") return DeviceChoice::automatic;
+    throw FatalError("Unknown device '" + name + "'; valid devices: cpu cuda auto");
+}
+
+std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const SolverSettings& settings,
+                                                   DeviceChoice device)
+{
+#ifdef SPH_HAVE_CUDA
+    std::string why;
+    if (device != DeviceChoice::cpu && cudaDevicePresent(&why))
+    {
+        return makeCudaSystem(std::move(fields), settings);
+    }
+    if (device == DeviceChoice::cuda)
+    {
+        throw FatalError("device cuda: " + why + ". Use -device cpu (or device auto in system/controlDict).");
+    }
+#else
+    if (device == DeviceChoice::cuda)
+    {
+        throw FatalError("device cuda: this build has no CUDA backend (nvcc was not found when it was built). "
+                         "Use -device cpu, or build again with nvcc on PATH.");
+    }
+#endif
+    return std::make_unique<SPHSystem>(std::move(fields), settings);
+}
+
+SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
+{
+    f.checkSizes();
+    if (f.size() == 0)
+    {
+        throw FatalError("The case holds no particles");
+    }
+    if (f.phaseNames != settings.phaseNames)
+    {
+        std::string a, b;
+        for (const auto& n : f.phaseNames) a += " " + n;
+        for (const auto& n : settings.phaseNames) b += " " + n;
+        throw FatalError("The particles' phases (" + a + " ) differ from constant/phaseProperties (" + b
+                         + " ): generate the particles again with sphParticles");
+    }
+    SystemBounds bounds;
+    bounds.hMax = *std::max_element(f.h.begin(), f.h.end());
+    if (settings.variableSmoothingLength && !(settings.h0 > 0))
+    {
+        throw FatalError("The variable smoothing length needs h0 > 0 (constant/domain), got " + formatScalar(settings.h0));
+    }
+    for (int i = 0; i < settings.phases.n; ++i)
+    {
+        bounds.nuMax = std::max(bounds.nuMax, settings.phases[i].mu / settings.phases[i].rho0);
+    }
+    // Particles may travel half the initial extent beyond it before a run is
+    // stopped as broken (periodic directions wrap instead).
+    Vector lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    for (const Vector& x : f.position)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            lo[a] = std::min(lo[a], x[a]);
+            hi[a] = std::max(hi[a], x[a]);
+        }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+        const double margin = std::max(0.5 * (hi[a] - lo[a]), 10 * bounds.hMax);
+        bounds.allowedMin[a] = lo[a] - margin;
+        bounds.allowedMax[a] = hi[a] + margin;
+    }
+    if (settings.timeScheme == TimeScheme::verlet)
+    {
+        // Verlet steps from the previous level; a fresh start has none yet.
+        if (!f.extraVectors.count(verletPrevU))
+        {
+            f.extraVectors[verletPrevU] = f.U;
+        }
+        if (!f.extraScalars.count(verletPrevRho))
+        {
+            f.extraScalars[verletPrevRho] = f.rho;
+        }
+    }
+    for (auto& x : f.position)
+    {
+        x = settings.periodic.wrap(x);
+    }
+    return bounds;
+}
+
+const char* verletPreviousVelocityName() { return verletPrevU; }
+const char* verletPreviousDensityName() { return verletPrevRho; }
+
+double searchRadiusFor(const SolverSettings& settings, double support, double hMax)
+{
+    return settings.variableSmoothingLength ? 1.05 * support * std::max(hMax, settings.h0) : support * hMax;
+}
+
+double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin, double nuMax,
+                         std::string& limitedBy)
+{
+    if (!limits.adjust)
+    {
+        limitedBy = "fixed";
+        return limits.fixedDeltaT;
+    }
+    // Monaghan's force and acoustic limits (as DualSPHysics takes them), the
+    // viscous diffusion limit of Morris et al. 1997.
+    double dt = limits.maxCo * dtAcoustic;
+    limitedBy = "acoustic";
+    if (limits.maxCo * dtForce < dt)
+    {
+        dt = limits.maxCo * dtForce;
+        limitedBy = "force";
+    }
+    if (nuMax > 0)
+    {
+        const double dtViscous = 0.125 * hMin * hMin / nuMax;
+        if (dtViscous < dt)
+        {
+            dt = dtViscous;
+            limitedBy = "viscous";
+        }
+    }
+    if (limits.maxDeltaT < dt)
+    {
+        dt = limits.maxDeltaT;
+        limitedBy = "maxDeltaT";
+    }
+    return dt;
+}
+
+StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust)
+{
+    StepReport report;
+    report.limitedBy = limitedBy;
+    const double adjusted = adjust(dt);
+    if (adjusted < 0.99 * dt)
+    {
+        // Only a real shortening is named: spreading steps evenly trims each by far less.
+        report.limitedBy = "write time";
+    }
+    report.deltaT = std::min(dt, adjusted);
+    return report;
+}
+
+ParticleFields withPressureFromDensity(ParticleFields out, const SolverSettings& settings)
+{
+    const PhaseTable& phases = settings.phases;
+    for (std::size_t i = 0; i < out.size(); ++i)
+    {
+        const PhaseConstants& ph = phases[out.phase[i]];
+        out.p[i] = TaitEquationOfState(ph.rho0, ph.gamma, ph.B).pressure(out.rho[i]);
+    }
+    return out;
+}
+
+static std::string str(const Vector& v)
+{
+    return "(" + formatScalar(v.x, 8) + " " + formatScalar(v.y, 8) + " " + formatScalar(v.z, 8) + ")";
+}
+
+std::string badParticleMessage(const ParticleFields& start, const SolverSettings&, std::size_t s, const Vector& x,
+                               const Vector& u, double rho, const SystemBounds& bounds)
+{
+    std::string what;
+    if (!(std::isfinite(rho) && rho > 0))
+    {
+        what = "density " + formatScalar(rho);
+    }
+    else if (!(std::isfinite(u.x) && std::isfinite(u.y) && std::isfinite(u.z)))
+    {
+        what = "velocity " + str(u);
+    }
+    else if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)))
+    {
+        what = "position " + str(x);
+    }
+    else
+    {
+        what = "position " + str(x) + ", outside the box " + str(bounds.allowedMin) + " - " + str(bounds.allowedMax)
+            + " it may reach";
+    }
+    return "Particle " + std::to_string(s) + " (" + kindName(static_cast<ParticleKind>(start.kind[s])) + ", phase "
+        + start.phaseNames[static_cast<std::size_t>(start.phase[s])] + ", at " + str(start.position[s])
+        + " at the start of the step) has " + what + " after the step. Reduce maxCo or deltaT, or check the set-up.";
+}
+
+} // namespace sph

@@ -1,0 +1,103 @@
+#pragma once
+// What the solver steps: the particles and their time scheme on one
+// backend, OpenMP (SPHSystem) or CUDA (backends/cuda/CudaSystem), picked
+// once at start-up. The host-side logic both backends share (set-up
+// checks, the time-step choice, the message on a broken state) is here, so
+// that they stop, limit and report alike.
+#include "ParticleFields.H"
+#include "RateEvaluator.H"
+#include "SolverSettings.H"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace sph
+{
+
+struct TimeStepLimits
+{
+    double maxCo = 0.2;
+    double maxDeltaT = 1e300;
+    bool adjust = true;
+    double fixedDeltaT = 0;  // when !adjust
+};
+
+struct StepReport
+{
+    double deltaT = 0;
+    std::string limitedBy;  // "acoustic", "force", "viscous", "maxDeltaT", "write time", "fixed"
+};
+
+class ParticleSystem
+{
+public:
+    virtual ~ParticleSystem() = default;
+
+    // Advances one step of the time scheme. adjustForWrite may shorten the
+    // step so that it lands on a write time. Throws FatalError (the state
+    // stays at the start of the step) on a NaN or a particle escaping.
+    virtual StepReport step(long index, const TimeStepLimits& limits,
+                            const std::function<double(double)>& adjustForWrite) = 0;
+
+    // The current state on the host (a GPU backend copies it back on demand).
+    virtual const ParticleFields& fields() const = 0;
+    // The fields as written: p from the equation of state, Verlet's previous level.
+    virtual ParticleFields fieldsForWrite() const = 0;
+
+    virtual const RateEvaluator& evaluator() const = 0;
+    virtual std::size_t size() const = 0;
+    // For the log: "OpenMP, 2 threads", "CUDA, NVIDIA H100 ...".
+    virtual std::string backendName() const = 0;
+    // Where the time went (GPU: neighbour search, interactions, integration);
+    // empty where the backend does not measure it.
+    virtual std::string timingReport() const { return ""; }
+};
+
+enum class DeviceChoice { cpu, cuda, automatic };
+
+// "cpu", "cuda", "auto" (the dictionary and option spelling).
+const std::vector<std::string>& deviceNames();
+DeviceChoice deviceFromName(const std::string& name);
+
+// The backend for the choice; auto takes CUDA when this build has it and a
+// GPU is present. A FatalError explains a cuda choice that cannot be met.
+std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const SolverSettings& settings,
+                                                   DeviceChoice device);
+
+// What the set-up derives from the particles for the step's checks.
+struct SystemBounds
+{
+    double hMax = 0;
+    double nuMax = 0;                 // largest kinematic viscosity (viscous step limit)
+    Vector allowedMin, allowedMax;    // escape box in non-periodic directions
+};
+
+// Checks the particles against the settings, adds Verlet's previous level
+// on a fresh start and wraps positions into the periodic box.
+SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings);
+
+// The neighbour search radius at the largest h (h_var: it also covers h0,
+// with 5 % slack that spares a second cell build in most steps).
+double searchRadiusFor(const SolverSettings& settings, double support, double hMax);
+
+// The step from the particles' smallest force and acoustic limits and the
+// global ones (viscous, maxCo, maxDeltaT), naming what limited it.
+double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin, double nuMax,
+                         std::string& limitedBy);
+
+// The step after shortening for a write time, and what limited it.
+StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust);
+
+// The fields with p from the equation of state of each particle's phase.
+ParticleFields withPressureFromDensity(ParticleFields f, const SolverSettings& settings);
+
+// The names of Verlet's previous level among the extra fields.
+const char* verletPreviousVelocityName();
+const char* verletPreviousDensityName();
+
+// The FatalError message for particle s of `start` whose new state is bad.
+std::string badParticleMessage(const ParticleFields& start, const SolverSettings& settings, std::size_t s,
+                               const Vector& x, const Vector& u, double rho, const SystemBounds& bounds);
+
+} // namespace sph
