@@ -209,6 +209,44 @@ TEST_F(SolverCaseTest, dryRunNamesTheCompiledLoopAndWritesNothing)
     EXPECT_EQ(snapshot(dir), before);
 }
 
+TEST_F(SolverCaseTest, runsOnTheCpuBackendAndSaysSo)
+{
+    const Result r = run("sphFoam", "-device cpu -dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Backend: OpenMP, "), std::string::npos) << r.output;
+}
+
+TEST_F(SolverCaseTest, anUnknownDeviceListsTheValidOnes)
+{
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam", "-device gpu");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("valid devices: cpu cuda auto"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+
+    write("system/controlDict", controlDict(0.02, 0.01, "device gpu;\n"));
+    const Result d = run("sphFoam");
+    EXPECT_EQ(d.status, 1) << d.output;
+    EXPECT_NE(d.output.find("FOAM FATAL IO ERROR"), std::string::npos) << d.output;
+    EXPECT_NE(d.output.find("keyword: device"), std::string::npos) << d.output;
+}
+
+TEST_F(SolverCaseTest, deviceCudaWithoutAGpuIsAClearError)
+{
+    // Where a GPU is present the CUDA backend runs instead (tests/gpu
+    // compares it with the CPU); here the request must fail plainly.
+    if (std::system("nvidia-smi -L > /dev/null 2>&1") == 0)
+    {
+        GTEST_SKIP() << "a GPU is present";
+    }
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam", "-device cuda");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("device cuda:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Use -device cpu"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+}
+
 TEST_F(SolverCaseTest, dryRunCatchesAMisspeltSampledField)
 {
     write("system/controlDict", controlDict(0.02, 0.01,

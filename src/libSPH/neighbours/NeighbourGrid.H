@@ -69,9 +69,10 @@ struct NeighbourGrid
     }
 
     // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
-    // rij = x_i - x_j with the periodic image offset applied.
-    template<class F>
-    SPH_HD void forEachNeighbour(int i, const Vector& xi, const Vector* x, double radius, F&& f) const
+    // rij = x_i - x_j with the periodic image offset applied. x[j] gives
+    // the position of j (a Vector array or an accessor of packed particles).
+    template<class Positions, class F>
+    SPH_HD void forEachNeighbour(int i, const Vector& xi, const Positions& x, double radius, F&& f) const
     {
         const int c[3] = {cellCoordinate(xi.x, 0), cellCoordinate(xi.y, 1), cellCoordinate(xi.z, 2)};
         const double r2max = radius * radius;
@@ -124,8 +125,8 @@ struct NeighbourGrid
 
 private:
     // The image of a cell beyond the period: its particles sit at x_j + shift.
-    template<class F>
-    SPH_HD void visitRange(int i, const Vector& xi, const Vector* x, int begin, int end, const Vector& shift,
+    template<class Positions, class F>
+    SPH_HD void visitRange(int i, const Vector& xi, const Positions& x, int begin, int end, const Vector& shift,
                            double r2max, F& f) const
     {
         for (int k = begin; k < end; ++k)

@@ -1,9 +1,10 @@
 #pragma once
-// The particle-distribution passes of the multiphase model on the host,
-// templated on the kernel only: the pilot density of the variable smoothing
-// length (eq. 17) and the concentration gradient and position divergence of
-// shifting (eqs. 14-16). They run only when a case enables those models;
-// the per-particle work is in ParticleInteractions.H, shared with CUDA.
+// The OpenMP passes of the host backend: each packs the particles
+// (ParticleRates.H) and calls the per-particle function the CUDA kernels
+// call too (ParticleInteractions.H). The multiphase passes are templated
+// on the kernel only: the pilot density of the variable smoothing length
+// (eq. 17) and the concentration gradient and position divergence of
+// shifting (eqs. 14-16); they run only when a case enables those models.
 #include "CellList.H"
 #include "ParticleInteractions.H"
 
@@ -12,18 +13,36 @@
 namespace sph
 {
 
-// rhoHat[i] for every fluid particle (walls and all kinds count as neighbours).
-template<class K>
-void pilotDensityPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double h0,
-                      double* rhoHat)
+// The particles of `in` at positions x, packed for the pair loops, in a
+// buffer each pass reuses (no allocation per step).
+inline const PackedParticle* packParticles(const std::vector<Vector>& x, const RateInputs& in)
 {
-    const NeighbourGrid grid = cells.view();
+    // The calling thread's buffer, named by a reference: inside the parallel
+    // loop the name of a thread_local would be each worker's own.
+    static thread_local std::vector<PackedParticle> buffer;
+    std::vector<PackedParticle>& packed = buffer;
+    packed.resize(static_cast<std::size_t>(in.n));
     RateInputs at = in;
     at.x = x.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        rhoHat[i] = pilotDensityOf<K>(i, grid, at, h0);
+        packed[static_cast<std::size_t>(i)] = packParticle(at, i);
+    }
+    return packed.data();
+}
+
+// rhoHat[i] for every fluid particle (walls and all kinds count as neighbours).
+template<class K>
+void pilotDensityPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double h0,
+                      double* rhoHat)
+{
+    const PackedParticle* P = packParticles(x, in);
+    const NeighbourGrid grid = cells.view();
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < in.n; ++i)
+    {
+        rhoHat[i] = pilotDensityOf<K>(i, grid, P, h0);
     }
 }
 
@@ -33,13 +52,12 @@ template<class K>
 void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
                           Vector* gradC, double* divR, Vector* normal = nullptr)
 {
+    const PackedParticle* P = packParticles(x, in);
     const NeighbourGrid grid = cells.view();
-    RateInputs at = in;
-    at.x = x.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, at, hMax, normal != nullptr);
+        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, P, hMax, normal != nullptr);
         gradC[i] = s.gradC;
         divR[i] = s.divR;
         if (normal)

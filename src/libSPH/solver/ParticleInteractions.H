@@ -27,29 +27,31 @@ namespace sph
 // No-slip walls (Adami et al. 2012): pressure, density and viscous velocity
 // of wall particle i from the fluid around it.
 template<class F>
-SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
+SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const PackedParticle* P, const PhaseTable& phases,
                         const RateCoefficients& k, WallOutputs& out)
 {
     using K = typename F::Kernel;
-    if (!isBoundaryKind(in.kind[i]))
+    const PackedParticle self = P[i];
+    if (!isBoundaryKind(self.kind))
     {
         return;
     }
     double sumW = 0, sumP = 0;
     Vector sumRhoR, sumU;
-    grid.forEachNeighbour(i, in.x[i], in.x, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
-        if (isBoundaryKind(in.kind[j]))
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle& pj = P[j];
+        if (isBoundaryKind(pj.kind))
         {
             return;
         }
-        const double hij = 0.5 * (in.h[i] + in.h[j]);
+        const double hij = 0.5 * (self.h + pj.h);
         const double w = K::W(std::sqrt(r2), hij);
         sumW += w;
-        sumP += in.p[j] * w;
-        sumRhoR += (in.rho[j] * w) * rij;
-        sumU += w * in.u[j];
+        sumP += pj.p * w;
+        sumRhoR += (pj.rho * w) * rij;
+        sumU += w * pj.u;
     });
-    const PhaseConstants& ph = phases[in.phase[i]];
+    const PhaseConstants& ph = phases[self.phase];
     if (sumW > 0)
     {
         // Adami et al. 2012, eq. 27: the fluid pressure carried to the
@@ -58,23 +60,25 @@ SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const RateInputs& in, 
         pw = pw > -0.99 * ph.B ? pw : -0.99 * ph.B;
         out.p[i] = pw;
         out.rho[i] = TaitEquationOfState(ph.rho0, ph.gamma, ph.B).density(pw);
-        out.uViscous[i] = noSlipWallVelocity(in.u[i], sumU / sumW);
+        out.uViscous[i] = noSlipWallVelocity(self.u, sumU / sumW);
     }
     else
     {
         out.p[i] = 0;
         out.rho[i] = ph.rho0;
-        out.uViscous[i] = in.u[i];
+        out.uViscous[i] = self.u;
     }
 }
 
 // dv/dt (without body forces), drho/dt and the time-step sigma of particle i.
+// uViscous: the velocity the viscous term sees (walls: their model's).
 template<class F>
-SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
-                            const RateCoefficients& k, RateOutputs& out)
+SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedParticle* P, const Vector* uViscous,
+                            const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out)
 {
     using K = typename F::Kernel;
-    const bool iWall = isBoundaryKind(in.kind[i]);
+    const PackedParticle self = P[i];
+    const bool iWall = isBoundaryKind(self.kind);
     if (iWall && F::boundary == BoundaryChoice::noSlip)
     {
         out.ace[i] = Vector();
@@ -82,27 +86,28 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const RateInputs& 
         out.sigma[i] = 0;
         return;
     }
-    const Vector xi = in.x[i];
-    const Vector ui = in.u[i];
-    const double rhoi = in.rho[i], pi = in.p[i], ci = in.c[i], hi = in.h[i];
-    const int phi = in.phase[i];
+    const Vector xi = self.x;
+    const Vector ui = self.u;
+    const double rhoi = self.rho, pi = self.p, ci = self.c, hi = self.h;
+    const int phi = self.phase;
     const PhaseConstants& phasei = phases[phi];
     Vector acc, accViscous;
     double drho = 0, sigma = 0, moment = 0;
 
-    grid.forEachNeighbour(i, xi, in.x, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
-        const double hij = 0.5 * (hi + in.h[j]);
+    grid.forEachNeighbour(i, xi, PackedPositions{P}, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle& pj = P[j];
+        const double hij = 0.5 * (hi + pj.h);
         const double r = std::sqrt(r2);
         if (r >= K::support * hij)
         {
             return;
         }
         const Vector gradW = K::gradFactor(r, hij) * rij;
-        const bool jWall = isBoundaryKind(in.kind[j]);
-        const Vector vij = ui - in.u[j];
+        const bool jWall = isBoundaryKind(pj.kind);
+        const Vector vij = ui - pj.u;
         const double continuity = F::momentum == MomentumChoice::multiphase
-            ? continuityTermVolume(rhoi, in.m[j], in.rho[j], vij, gradW)
-            : continuityTerm(in.m[j], vij, gradW);
+            ? continuityTermVolume(rhoi, pj.m, pj.rho, vij, gradW)
+            : continuityTerm(pj.m, vij, gradW);
         if (iWall)
         {
             // Dynamic boundary particles (Crespo et al. 2007): their density
@@ -116,42 +121,41 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const RateInputs& 
         drho += continuity;
         if constexpr (F::diffusion != DiffusionChoice::none)
         {
-            if (!jWall && in.phase[j] == phi)
+            if (!jWall && pj.phase == phi)
             {
-                double drhoji = in.rho[j] - rhoi;
+                double drhoji = pj.rho - rhoi;
                 if constexpr (F::diffusion == DiffusionChoice::fourtakas)
                 {
                     drhoji -= hydrostaticDensityDifference(phasei.rho0, phasei.B, phasei.gamma,
                                                            -dot(k.bodyAcceleration, rij));
                 }
-                drho += densityDiffusionTerm(k.delta * hij * phasei.c0, drhoji, in.m[j], in.rho[j], rij, r2, hij,
-                                             gradW);
+                drho += densityDiffusionTerm(k.delta * hij * phasei.c0, drhoji, pj.m, pj.rho, rij, r2, hij, gradW);
             }
         }
         double viscousPi = 0;
         if constexpr (!F::laminar)
         {
-            const double alpha = 0.5 * (phasei.alpha + phases[in.phase[j]].alpha);
-            viscousPi = artificialViscosityPi(alpha, hij, ci, in.c[j], rhoi, in.rho[j], vij, rij, r2);
+            const double alpha = 0.5 * (phasei.alpha + phases[pj.phase].alpha);
+            viscousPi = artificialViscosityPi(alpha, hij, ci, pj.c, rhoi, pj.rho, vij, rij, r2);
         }
         if constexpr (F::momentum == MomentumChoice::standard)
         {
-            acc += pressureTermStandard(in.m[j], pi, rhoi, in.p[j], in.rho[j], viscousPi, gradW);
+            acc += pressureTermStandard(pj.m, pi, rhoi, pj.p, pj.rho, viscousPi, gradW);
         }
         else
         {
-            acc += pressureTermMultiphase(in.m[j], pi, rhoi, in.p[j], in.rho[j], viscousPi, gradW);
+            acc += pressureTermMultiphase(pj.m, pi, rhoi, pj.p, pj.rho, viscousPi, gradW);
         }
         if constexpr (F::laminar)
         {
             // A wall takes the viscosity of the fluid it touches.
-            const double muj = jWall ? phasei.mu : phases[in.phase[j]].mu;
+            const double muj = jWall ? phasei.mu : phases[pj.phase].mu;
             const double mubar = interfaceViscosity<F::mean>(phasei.mu, muj);
-            const Vector uj = jWall ? in.uViscous[j] : in.u[j];
-            accViscous += laminarViscosityTerm(in.m[j], mubar, rhoi, in.rho[j], hij, rij, r2, gradW, ui - uj);
+            const Vector uj = jWall ? uViscous[j] : pj.u;
+            accViscous += laminarViscosityTerm(pj.m, mubar, rhoi, pj.rho, hij, rij, r2, gradW, ui - uj);
             if constexpr (F::laplacianCorrection)
             {
-                moment += laplacianMoment(in.m[j] / in.rho[j], hij, rij, r2, gradW);
+                moment += laplacianMoment(pj.m / pj.rho, hij, rij, r2, gradW);
             }
         }
         const double s = std::fabs(hij * dot(vij, rij) / (r2 + 0.01 * hij * hij));
@@ -173,15 +177,16 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const RateInputs& 
 // Variable smoothing length: the pilot density (eq. 17) of fluid particle i
 // (walls and all kinds count as neighbours); 0 for the others.
 template<class K>
-SPH_HD double pilotDensityOf(int i, const NeighbourGrid& grid, const RateInputs& in, double h0)
+SPH_HD double pilotDensityOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double h0)
 {
-    if (!isFluidKind(in.kind[i]))
+    const PackedParticle self = P[i];
+    if (!isFluidKind(self.kind))
     {
         return 0;
     }
-    double sum = pilotDensityTerm(in.m[i], K::W(0, h0));
-    grid.forEachNeighbour(i, in.x[i], in.x, K::support * h0, [&](int j, const Vector&, double r2) {
-        sum += pilotDensityTerm(in.m[j], K::W(std::sqrt(r2), h0));
+    double sum = pilotDensityTerm(self.m, K::W(0, h0));
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * h0, [&](int j, const Vector&, double r2) {
+        sum += pilotDensityTerm(P[j].m, K::W(std::sqrt(r2), h0));
     });
     return sum;
 }
@@ -196,30 +201,30 @@ struct ShiftingGradient
 // Shifting: grad C (eq. 16), div r and the interface normal of fluid
 // particle i with the pair mean h; zeros for the others.
 template<class K>
-SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const RateInputs& in, double hMax,
+SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax,
                                            bool withNormal)
 {
     ShiftingGradient s;
-    if (!isFluidKind(in.kind[i]))
+    const PackedParticle self = P[i];
+    if (!isFluidKind(self.kind))
     {
         return s;
     }
-    const double hi = in.h[i];
-    const int phi = in.phase[i];
-    grid.forEachNeighbour(i, in.x[i], in.x, K::support * hMax, [&](int j, const Vector& rij, double r2) {
-        const double hij = 0.5 * (hi + in.h[j]);
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle& pj = P[j];
+        const double hij = 0.5 * (self.h + pj.h);
         const double r = std::sqrt(r2);
         if (r >= K::support * hij)
         {
             return;
         }
         const Vector gradW = K::gradFactor(r, hij) * rij;
-        const double Vj = in.m[j] / in.rho[j];
+        const double Vj = pj.m / pj.rho;
         s.gradC += concentrationGradientTerm(Vj, gradW);
         s.divR += positionDivergenceTerm(Vj, rij, gradW);
         if (withNormal)
         {
-            s.normal += interfaceNormalTerm(Vj, isFluidKind(in.kind[j]) && in.phase[j] != phi, gradW);
+            s.normal += interfaceNormalTerm(Vj, isFluidKind(pj.kind) && pj.phase != self.phase, gradW);
         }
     });
     return s;

@@ -3,6 +3,7 @@
 // structure of arrays (one view struct rather than dozens of arguments).
 #include "PhaseTable.H"
 #include "Vector.H"
+#include "hostDevice.H"
 
 namespace sph
 {
@@ -20,6 +21,36 @@ struct RateInputs
     const int* phase = nullptr;
     const int* kind = nullptr;
     const Vector* uViscous = nullptr;  // walls: the velocity the viscous term sees
+};
+
+// What the pair loops read of one particle, packed together: the loops
+// read it for every neighbour, and one 96-byte record is a cache line or
+// two where eleven arrays are eleven (each backend packs RateInputs into
+// these before a pass).
+struct PackedParticle
+{
+    Vector x;
+    double h;
+    Vector u;
+    double rho;
+    double p;
+    double c;
+    double m;
+    int phase;
+    int kind;
+};
+
+SPH_HD inline PackedParticle packParticle(const RateInputs& in, int i)
+{
+    return {in.x[i], in.h[i], in.u[i], in.rho[i], in.p ? in.p[i] : 0.0, in.c ? in.c[i] : 0.0, in.m[i], in.phase[i],
+            in.kind[i]};
+}
+
+// The positions of packed particles, for NeighbourGrid::forEachNeighbour.
+struct PackedPositions
+{
+    const PackedParticle* p;
+    SPH_HD const Vector& operator[](int j) const { return p[j].x; }
 };
 
 struct RateOutputs

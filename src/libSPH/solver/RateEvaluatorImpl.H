@@ -24,13 +24,12 @@ public:
     {
         if constexpr (F::boundary == BoundaryChoice::noSlip)
         {
+            const PackedParticle* P = packParticles(x, in);
             const NeighbourGrid grid = cells.view();
-            RateInputs at = in;
-            at.x = x.data();
 #pragma omp parallel for schedule(static)
             for (int i = 0; i < in.n; ++i)
             {
-                wallStateOf<F>(i, grid, at, phases, k, out);
+                wallStateOf<F>(i, grid, P, phases, k, out);
             }
         }
         else
@@ -54,13 +53,12 @@ public:
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const override
     {
+        const PackedParticle* P = packParticles(x, in);
         const NeighbourGrid grid = cells.view();
-        RateInputs at = in;
-        at.x = x.data();
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < in.n; ++i)
         {
-            particleRatesOf<F>(i, grid, at, phases, k, out);
+            particleRatesOf<F>(i, grid, P, in.uViscous, phases, k, out);
         }
     }
 };

@@ -116,10 +116,15 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--no-plot", action="store_true")
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--plots-from", metavar="TIPS_CSV",
+                    help="only the plots, with the tip series of this tips.csv (runs brought back from another "
+                         "host with packParticles.py: the pictures' time directories only)")
     ap.add_argument("case")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
 
+    if args.plots_from:
+        return replot(args.case, args.runs, args.plots_from)
     rows, tipRows, series, failures = [], [], {}, []
     for run in args.runs:
         dp, A, model = runInfo(run)
@@ -181,6 +186,23 @@ def main():
 
     sphFields.writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
     return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
+
+
+def replot(case, runs, tipsCsv):
+    """The plots from a tips.csv and the runs' pictured time directories."""
+    import csv
+    with open(tipsCsv) as fh:
+        rows = list(csv.DictReader(fh))
+    series = {}
+    for run in runs:
+        dp, A, model = runInfo(run)
+        mine = [r for r in rows if r["run"] == os.path.basename(run.rstrip("/"))]
+        ts = np.array([float(r["t"]) for r in mine])
+        tips = [{"yBubble": float(r["yBubble"]), "ySpike": float(r["ySpike"])} for r in mine]
+        amps = np.array([float(r["modeAmplitude"]) for r in mine])
+        series[run] = (dp, A, model, ts, tips, amps, vyModeSeries(run))
+    plot(case, series)
+    return 0
 
 
 def plot(case, series):

@@ -57,7 +57,7 @@ def timeDirs(case):
             t = float(name)
         except ValueError:
             continue
-        if os.path.isfile(os.path.join(case, name, "position")):
+        if os.path.isfile(os.path.join(case, name, "position")) or os.path.isfile(os.path.join(case, name, "fluid.npz")):
             out.append((t, name))
     return sorted(out)
 
@@ -96,6 +96,12 @@ def solverLog(case):
 def fluidState(case, name):
     """Positions, phase index and volume (m/rho) of the fluid particles at one time."""
     d = os.path.join(case, name)
+    if not os.path.isfile(os.path.join(d, "position")):
+        # a run brought back from another host: packParticles.py's fluid.npz
+        z = np.load(os.path.join(d, "fluid.npz"))
+        x = np.zeros((len(z["phase"]), 3))
+        x[:, :2] = z["xy"]
+        return x, z["phase"].astype(np.int32), z["vol"].astype(np.float64)
     x = readField(os.path.join(d, "position"))
     phase = readField(os.path.join(d, "phase"))
     kind = readField(os.path.join(d, "kind"))

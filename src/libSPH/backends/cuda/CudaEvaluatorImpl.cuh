@@ -11,45 +11,49 @@ inline constexpr int interactionBlock = 128;
 
 inline int blocksFor(int n, int block) { return (n + block - 1) / block; }
 
+// Packs the particles for the pair loops (ParticleRates.H).
+__global__ void packKernel(RateInputs in, PackedParticle* packed);
+
 template<class F>
-__global__ void wallStateKernel(NeighbourGrid grid, RateInputs in, PhaseTable phases, RateCoefficients k,
-                                WallOutputs out)
+__global__ void wallStateKernel(int n, NeighbourGrid grid, const PackedParticle* P, PhaseTable phases,
+                                RateCoefficients k, WallOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < in.n)
+    if (i < n)
     {
-        wallStateOf<F>(i, grid, in, phases, k, out);
+        wallStateOf<F>(i, grid, P, phases, k, out);
     }
 }
 
 template<class F>
-__global__ void ratesKernel(NeighbourGrid grid, RateInputs in, PhaseTable phases, RateCoefficients k, RateOutputs out)
+__global__ void ratesKernel(int n, NeighbourGrid grid, const PackedParticle* P, const Vector* uViscous,
+                            PhaseTable phases, RateCoefficients k, RateOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < in.n)
+    if (i < n)
     {
-        particleRatesOf<F>(i, grid, in, phases, k, out);
+        particleRatesOf<F>(i, grid, P, uViscous, phases, k, out);
     }
 }
 
 template<class K>
-__global__ void pilotDensityKernel(NeighbourGrid grid, RateInputs in, double h0, double* rhoHat)
+__global__ void pilotDensityKernel(int n, NeighbourGrid grid, const PackedParticle* P, double h0, double* rhoHat)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < in.n)
+    if (i < n)
     {
-        rhoHat[i] = pilotDensityOf<K>(i, grid, in, h0);
+        rhoHat[i] = pilotDensityOf<K>(i, grid, P, h0);
     }
 }
 
 template<class K>
-__global__ void shiftingGradientKernel(NeighbourGrid grid, RateInputs in, double hMax, Vector* gradC, double* divR,
-                                       Vector* normal)
+__global__ void shiftingGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax,
+                                       Vector* gradC, double* divR, Vector* normal)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < in.n)
+    if (i < n)
     {
-        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, in, hMax, normal != nullptr);
+        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, P, hMax, normal != nullptr);
         gradC[i] = s.gradC;
         divR[i] = s.divR;
         if (normal)
@@ -72,7 +76,8 @@ public:
     {
         if constexpr (F::boundary == BoundaryChoice::noSlip)
         {
-            wallStateKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(grid, in, phases, k, out);
+            wallStateKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), phases,
+                                                                                       k, out);
             cudaCheck(cudaGetLastError(), "wall state kernel");
         }
         else
@@ -84,23 +89,36 @@ public:
     void rates(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases, const RateCoefficients& k,
                const RateOutputs& out) const override
     {
-        ratesKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(grid, in, phases, k, out);
+        ratesKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), in.uViscous,
+                                                                               phases, k, out);
         cudaCheck(cudaGetLastError(), "interaction kernel");
     }
 
     void pilotDensity(const NeighbourGrid& grid, const RateInputs& in, double h0, double* rhoHat) const override
     {
-        pilotDensityKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(grid, in, h0, rhoHat);
+        pilotDensityKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), h0,
+                                                                                      rhoHat);
         cudaCheck(cudaGetLastError(), "pilot density kernel");
     }
 
     void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax, Vector* gradC, double* divR,
                           Vector* normal) const override
     {
-        shiftingGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(grid, in, hMax, gradC,
-                                                                                           divR, normal);
+        shiftingGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), hMax,
+                                                                                           gradC, divR, normal);
         cudaCheck(cudaGetLastError(), "shifting gradient kernel");
     }
+
+private:
+    const PackedParticle* pack(const RateInputs& in) const
+    {
+        packed_.resize(static_cast<std::size_t>(in.n));
+        packKernel<<<blocksFor(in.n, 256), 256>>>(in, packed_.data());
+        cudaCheck(cudaGetLastError(), "packing kernel");
+        return packed_.data();
+    }
+
+    mutable DeviceArray<PackedParticle> packed_;
 };
 
 template<class F>

@@ -1,8 +1,17 @@
-#include "CudaEvaluator.cuh"
+#include "CudaEvaluatorImpl.cuh"
 #include "error.H"
 
 namespace sph
 {
+
+__global__ void packKernel(RateInputs in, PackedParticle* packed)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < in.n)
+    {
+        packed[i] = packParticle(in, i);
+    }
+}
 
 std::unique_ptr<CudaEvaluator> makeCudaEvaluator(const FeatureKey& key)
 {

@@ -1,0 +1,133 @@
+// The neighbour walk both backends share (NeighbourGrid, through CellList
+// on the host) finds exactly the pairs a brute-force search finds, with
+// the right periodic image offsets, in 2-D and 3-D, through the row ranges
+// (rows that do not wrap) and the wrapped cells alike.
+#include "CellList.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+
+using namespace sph;
+
+namespace
+{
+
+struct Pair
+{
+    int j;
+    Vector rij;
+};
+
+// The nearest image of x_i - x_j along the periodic axes.
+Vector nearestImage(Vector r, const PeriodicBox& box)
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        if (box.periodic[static_cast<std::size_t>(a)])
+        {
+            const double L = box.max[a] - box.min[a];
+            r[a] -= L * std::round(r[a] / L);
+        }
+    }
+    return r;
+}
+
+void expectSameAsBruteForce(int dims, std::array<bool, 3> periodic, int n, double radius, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    PeriodicBox box;
+    box.periodic = periodic;
+    box.min = Vector(0, 0, 0);
+    box.max = Vector(1, 0.8, dims == 3 ? 0.6 : 0);
+    std::vector<Vector> x;
+    for (int i = 0; i < n; ++i)
+    {
+        x.emplace_back(u(rng) * box.max.x, u(rng) * box.max.y, dims == 3 ? u(rng) * box.max.z : 0);
+    }
+    CellList cells;
+    cells.build(x, radius, box, dims);
+    for (int i = 0; i < n; ++i)
+    {
+        std::vector<Pair> found;
+        cells.forEachNeighbour(i, x[static_cast<std::size_t>(i)], x, radius, [&](int j, const Vector& rij, double r2) {
+            EXPECT_NEAR(r2, magSqr(rij), 1e-15);
+            found.push_back({j, rij});
+        });
+        std::vector<Pair> expected;
+        for (int j = 0; j < n; ++j)
+        {
+            const Vector r = nearestImage(x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)], box);
+            if (j != i && magSqr(r) < radius * radius)
+            {
+                expected.push_back({j, r});
+            }
+        }
+        auto byJ = [](const Pair& a, const Pair& b) { return a.j < b.j; };
+        std::sort(found.begin(), found.end(), byJ);
+        std::sort(expected.begin(), expected.end(), byJ);
+        ASSERT_EQ(found.size(), expected.size()) << "particle " << i;
+        for (std::size_t k = 0; k < found.size(); ++k)
+        {
+            EXPECT_EQ(found[k].j, expected[k].j);
+            EXPECT_NEAR(mag(found[k].rij - expected[k].rij), 0, 1e-12);
+        }
+    }
+}
+
+} // namespace
+
+TEST(NeighbourGrid, matchesBruteForce2DOpen)
+{
+    expectSameAsBruteForce(2, {{false, false, false}}, 600, 0.09, 1);
+}
+
+TEST(NeighbourGrid, matchesBruteForce2DPeriodicX)
+{
+    expectSameAsBruteForce(2, {{true, false, false}}, 600, 0.09, 2);
+}
+
+TEST(NeighbourGrid, matchesBruteForce2DPeriodicXY)
+{
+    expectSameAsBruteForce(2, {{true, true, false}}, 600, 0.09, 3);
+}
+
+TEST(NeighbourGrid, matchesBruteForce3DPeriodicYZ)
+{
+    expectSameAsBruteForce(3, {{false, true, true}}, 1500, 0.15, 4);
+}
+
+TEST(NeighbourGrid, matchesBruteForce3DPeriodicAll)
+{
+    expectSameAsBruteForce(3, {{true, true, true}}, 1500, 0.15, 5);
+}
+
+TEST(NeighbourGrid, anIdentityOrderNeedsNoIndexArray)
+{
+    // After the caller reorders its particles by cell, a grid without the
+    // sorted array walks the same neighbours (the GPU backend's case).
+    std::vector<Vector> x;
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < 400; ++i) x.emplace_back(u(rng), u(rng), 0);
+    PeriodicBox box;
+    CellList cells;
+    cells.build(x, 0.1, box, 2);
+    std::vector<Vector> sorted;
+    for (int k : cells.sorted()) sorted.push_back(x[static_cast<std::size_t>(k)]);
+    cells.markReordered();
+    NeighbourGrid g = cells.view();
+    g.sorted = nullptr;
+    for (int i = 0; i < 400; ++i)
+    {
+        std::set<int> a, b;
+        cells.forEachNeighbour(i, sorted[static_cast<std::size_t>(i)], sorted, 0.1, [&](int j, const Vector&, double) { a.insert(j); });
+        g.forEachNeighbour(i, sorted[static_cast<std::size_t>(i)], sorted.data(), 0.1, [&](int j, const Vector&, double) { b.insert(j); });
+        EXPECT_EQ(a, b);
+    }
+}
