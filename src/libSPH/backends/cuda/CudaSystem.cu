@@ -537,7 +537,8 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
                                               index_.data(), sorted_.data(), ni_, 0, endBit),
               "radix sort of the cell keys");
     cellStart_.resize(static_cast<std::size_t>(nCells) + 1);
-    thrust::lower_bound(thrust::device, keysSorted_.data(), keysSorted_.data() + n_,
+    // par_nosync: the ranges are only read by later kernels on the stream.
+    thrust::lower_bound(thrust::cuda::par_nosync, keysSorted_.data(), keysSorted_.data() + n_,
                         thrust::counting_iterator<unsigned>(0),
                         thrust::counting_iterator<unsigned>(static_cast<unsigned>(nCells) + 1), cellStart_.data());
     grid_ = g;
