@@ -17,10 +17,27 @@
 namespace sph
 {
 
+// The run's fields as a function object sees them: fetched only when used,
+// so that a step on which no function object samples does not copy the
+// particles back from a GPU. Converts to const ParticleFields&.
+class LazyFields
+{
+public:
+    LazyFields(const ParticleFields& f) : direct_(&f) {}  // NOLINT: implicit, as a reference would be
+    explicit LazyFields(std::function<const ParticleFields&()> get) : get_(std::move(get)) {}
+
+    operator const ParticleFields&() const { return direct_ ? *direct_ : get_(); }
+    const ParticleFields& get() const { return *this; }
+
+private:
+    const ParticleFields* direct_ = nullptr;
+    std::function<const ParticleFields&()> get_;
+};
+
 // What a function object sees of the run at the end of a step.
 struct RunState
 {
-    const ParticleFields& fields;
+    LazyFields fields;
     double time;
     long index;
     std::string timeName;

@@ -195,8 +195,9 @@ void SolverCase::write(const char* why)
 RunState SolverCase::runState(bool writeTime) const
 {
     const RateEvaluator& ev = system_->evaluator();
-    RunState state{system_->fields(), time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_,
-                   settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
+    const ParticleSystem* system = system_.get();
+    RunState state{LazyFields([system]() -> const ParticleFields& { return system->fields(); }),
+                   time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_, settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
                    settings_.periodic};
     state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
     return state;
