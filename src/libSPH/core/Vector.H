@@ -36,4 +36,22 @@ template<class S> SPH_HD constexpr bool operator!=(const VectorT<S>& a, const Ve
 
 using Vector = VectorT<double>;
 
+// The same vector in another scalar type (the pair arithmetic's precision).
+template<class T, class S>
+SPH_HD constexpr VectorT<T> vectorCast(const VectorT<S>& v)
+{
+    return {static_cast<T>(v.x), static_cast<T>(v.y), static_cast<T>(v.z)};
+}
+
+// A parameter that does not take part in template argument deduction: the
+// pair terms take their scalar type from their vectors (or double), so
+// that plain numbers convert.
+template<class T>
+struct TypeIdentity
+{
+    using type = T;
+};
+template<class T>
+using NoDeduce = typename TypeIdentity<T>::type;
+
 } // namespace sph

@@ -8,16 +8,18 @@
 namespace sph
 {
 
-SPH_HD inline double artificialViscosityPi(double alpha, double h, double ci, double cj, double rhoi,
-                                           double rhoj, const Vector& vij, const Vector& rij, double r2)
+template<class Real>
+SPH_HD inline Real artificialViscosityPi(NoDeduce<Real> alpha, NoDeduce<Real> h, NoDeduce<Real> ci, NoDeduce<Real> cj,
+                                         NoDeduce<Real> rhoi, NoDeduce<Real> rhoj, const VectorT<Real>& vij,
+                                         const VectorT<Real>& rij, NoDeduce<Real> r2)
 {
-    const double vr = dot(vij, rij);
+    const Real vr = dot(vij, rij);
     if (vr >= 0)
     {
         return 0;
     }
-    const double muij = h * vr / (r2 + 0.01 * h * h);
-    return -alpha * 0.5 * (ci + cj) * muij / (0.5 * (rhoi + rhoj));
+    const Real muij = h * vr / (r2 + Real(0.01) * h * h);
+    return -alpha * Real(0.5) * (ci + cj) * muij / (Real(0.5) * (rhoi + rhoj));
 }
 
 } // namespace sph

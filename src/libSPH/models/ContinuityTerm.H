@@ -5,7 +5,8 @@
 namespace sph
 {
 
-SPH_HD inline double continuityTerm(double mj, const Vector& vij, const Vector& gradW)
+template<class Real>
+SPH_HD inline Real continuityTerm(NoDeduce<Real> mj, const VectorT<Real>& vij, const VectorT<Real>& gradW)
 {
     return mj * dot(vij, gradW);
 }
@@ -15,7 +16,9 @@ SPH_HD inline double continuityTerm(double mj, const Vector& vij, const Vector& 
 // Eq. 7 lets the heavier phase's masses compress the lighter one at an
 // interface; the stratified-tank test (tests/solver) shows eq. 12 with eq. 7
 // going unstable and with this form staying still.
-SPH_HD inline double continuityTermVolume(double rhoi, double mj, double rhoj, const Vector& vij, const Vector& gradW)
+template<class Real>
+SPH_HD inline Real continuityTermVolume(NoDeduce<Real> rhoi, NoDeduce<Real> mj, NoDeduce<Real> rhoj,
+                                        const VectorT<Real>& vij, const VectorT<Real>& gradW)
 {
     return rhoi * mj / rhoj * dot(vij, gradW);
 }

@@ -13,16 +13,20 @@ namespace sph
 {
 
 // psi_ij . grad_i W_ij for psi along r_ji = -r_ij, with the density difference given.
-SPH_HD inline double densityDiffusionTerm(double deltaHc0, double drho, double mj, double rhoj,
-                                          const Vector& rij, double r2, double h, const Vector& gradW)
+template<class Real>
+SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> drho, NoDeduce<Real> mj,
+                                        NoDeduce<Real> rhoj, const VectorT<Real>& rij, NoDeduce<Real> r2,
+                                        NoDeduce<Real> h, const VectorT<Real>& gradW)
 {
-    return deltaHc0 * 2 * drho * (-dot(rij, gradW)) / (r2 + 0.01 * h * h) * mj / rhoj;
+    return deltaHc0 * 2 * drho * (-dot(rij, gradW)) / (r2 + Real(0.01) * h * h) * mj / rhoj;
 }
 
 // Hydrostatic density difference rho_j - rho_i (Fourtakas et al. 2019):
 // p_j - p_i = rho0 g . r_ji in a fluid at rest, turned into a density by
 // Tait's equation. gDotRji = g . (r_j - r_i), g with its sign.
-SPH_HD inline double hydrostaticDensityDifference(double rho0, double B, double gamma, double gDotRji)
+template<class Real = double>
+SPH_HD inline Real hydrostaticDensityDifference(NoDeduce<Real> rho0, NoDeduce<Real> B, NoDeduce<Real> gamma,
+                                               NoDeduce<Real> gDotRji)
 {
     return rho0 * (std::pow(1 + rho0 * gDotRji / B, 1 / gamma) - 1);
 }

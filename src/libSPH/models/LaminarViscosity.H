@@ -16,17 +16,17 @@ enum class ViscosityMean
     arithmetic
 };
 
-template<ViscosityMean Mean>
-SPH_HD inline double interfaceViscosity(double mui, double muj)
+template<ViscosityMean Mean, class Real = double>
+SPH_HD inline Real interfaceViscosity(NoDeduce<Real> mui, NoDeduce<Real> muj)
 {
     if constexpr (Mean == ViscosityMean::harmonic)
     {
-        const double s = mui + muj;
-        return s > 0 ? 2 * mui * muj / s : 0;
+        const Real s = mui + muj;
+        return s > 0 ? 2 * mui * muj / s : Real(0);
     }
     else
     {
-        return 0.5 * (mui + muj);
+        return Real(0.5) * (mui + muj);
     }
 }
 
@@ -37,16 +37,20 @@ SPH_HD inline double interfaceViscosity(double mui, double muj)
 // which removes the ~2 % excess speed of the two-layer channel flows
 // (doc/sphSchemes.md, laplacianCorrection). Only for particles with a full
 // support: at a free surface the sum is truncated.
-SPH_HD inline double laplacianMoment(double Vj, double h, const Vector& rij, double r2, const Vector& gradW)
+template<class Real>
+SPH_HD inline Real laplacianMoment(NoDeduce<Real> Vj, NoDeduce<Real> h, const VectorT<Real>& rij, NoDeduce<Real> r2,
+                                   const VectorT<Real>& gradW)
 {
-    return Vj * dot(rij, gradW) * r2 / (r2 + 0.01 * h * h);
+    return Vj * dot(rij, gradW) * r2 / (r2 + Real(0.01) * h * h);
 }
 
-SPH_HD inline Vector laminarViscosityTerm(double mj, double mubar, double rhoi, double rhoj, double h,
-                                          const Vector& rij, double r2, const Vector& gradW,
-                                          const Vector& vij)
+template<class Real>
+SPH_HD inline VectorT<Real> laminarViscosityTerm(NoDeduce<Real> mj, NoDeduce<Real> mubar, NoDeduce<Real> rhoi,
+                                                 NoDeduce<Real> rhoj, NoDeduce<Real> h, const VectorT<Real>& rij,
+                                                 NoDeduce<Real> r2, const VectorT<Real>& gradW,
+                                                 const VectorT<Real>& vij)
 {
-    return (mj * 2 * mubar / (rhoi * rhoj) * dot(rij, gradW) / (r2 + 0.01 * h * h)) * vij;
+    return (mj * 2 * mubar / (rhoi * rhoj) * dot(rij, gradW) / (r2 + Real(0.01) * h * h)) * vij;
 }
 
 } // namespace sph

@@ -27,11 +27,13 @@ const char* diffusionName(DiffusionChoice d)
 
 const char* boundaryName(BoundaryChoice b) { return b == BoundaryChoice::dynamic ? "dynamic" : "noSlip"; }
 
+const char* precisionName(PrecisionChoice p) { return p == PrecisionChoice::doublePrecision ? "double" : "float"; }
+
 std::string FeatureKey::name() const
 {
     return std::to_string(dim) + "D kernel:" + kernelName(kernel) + " viscosity:" + viscosityName(viscosity)
         + " momentum:" + momentumName(momentum) + " densityDiffusion:" + diffusionName(diffusion)
-        + " boundary:" + boundaryName(boundary);
+        + " boundary:" + boundaryName(boundary) + " precision:" + precisionName(precision);
 }
 
 } // namespace sph

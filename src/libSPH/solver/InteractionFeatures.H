@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <type_traits>
 
 namespace sph
 {
@@ -19,13 +20,17 @@ enum class ViscosityChoice { artificial, laminarHarmonic, laminarArithmetic, lam
 enum class MomentumChoice { standard, multiphase };
 enum class DiffusionChoice { none, molteni, fourtakas };
 enum class BoundaryChoice { dynamic, noSlip };
+// The arithmetic of the pair terms of the rates (the state, the positions,
+// the multiphase passes and the integration stay in double).
+enum class PrecisionChoice { doublePrecision, floatPrecision };
 
-template<int Dim, KernelChoice K>
+template<int Dim, KernelChoice K, class Real = double>
 struct KernelOf;
-template<int Dim> struct KernelOf<Dim, KernelChoice::wendlandC2> { using type = WendlandC2Kernel<Dim>; };
-template<int Dim> struct KernelOf<Dim, KernelChoice::cubicSpline> { using type = CubicSplineKernel<Dim>; };
+template<int Dim, class Real> struct KernelOf<Dim, KernelChoice::wendlandC2, Real> { using type = WendlandC2Kernel<Dim, Real>; };
+template<int Dim, class Real> struct KernelOf<Dim, KernelChoice::cubicSpline, Real> { using type = CubicSplineKernel<Dim, Real>; };
 
-template<int Dim_, KernelChoice K_, ViscosityChoice V_, MomentumChoice M_, DiffusionChoice D_, BoundaryChoice B_>
+template<int Dim_, KernelChoice K_, ViscosityChoice V_, MomentumChoice M_, DiffusionChoice D_, BoundaryChoice B_,
+         PrecisionChoice P_ = PrecisionChoice::doublePrecision>
 struct Features
 {
     static constexpr int dim = Dim_;
@@ -34,7 +39,10 @@ struct Features
     static constexpr MomentumChoice momentum = M_;
     static constexpr DiffusionChoice diffusion = D_;
     static constexpr BoundaryChoice boundary = B_;
-    using Kernel = typename KernelOf<Dim_, K_>::type;
+    static constexpr PrecisionChoice precision = P_;
+    using Real = std::conditional_t<P_ == PrecisionChoice::floatPrecision, float, double>;
+    using Kernel = typename KernelOf<Dim_, K_>::type;            // double: passes, walls, sampling
+    using PairKernel = typename KernelOf<Dim_, K_, Real>::type;  // the rates' pair terms
 
     static constexpr bool laminar = V_ != ViscosityChoice::artificial;
     static constexpr ViscosityMean mean =
@@ -46,13 +54,15 @@ struct Features
 
 // The one list of supported combinations, by index: viscosity (5) x
 // momentum (2) x density diffusion (3) x boundary (2) for each dimension and
-// kernel. The OpenMP loops (RateEvaluatorList.H) and the CUDA kernels
-// (backends/cuda) are instantiated from it.
-inline constexpr std::size_t nCombinationsPerKernel = 60;
+// kernel, in double and in float pair arithmetic. The OpenMP loops
+// (RateEvaluatorList.H) and the CUDA kernels (backends/cuda) are
+// instantiated from it.
+inline constexpr std::size_t nCombinationsPerKernel = 120;
 
 template<int Dim, KernelChoice K, std::size_t I>
-using FeaturesAt = Features<Dim, K, static_cast<ViscosityChoice>(I / 12), static_cast<MomentumChoice>((I / 6) % 2),
-                            static_cast<DiffusionChoice>((I / 2) % 3), static_cast<BoundaryChoice>(I % 2)>;
+using FeaturesAt = Features<Dim, K, static_cast<ViscosityChoice>((I % 60) / 12), static_cast<MomentumChoice>((I / 6) % 2),
+                            static_cast<DiffusionChoice>((I / 2) % 3), static_cast<BoundaryChoice>(I % 2),
+                            static_cast<PrecisionChoice>(I / 60)>;
 
 // Names as the dictionaries spell them (also used in the log).
 const char* kernelName(KernelChoice k);
@@ -60,6 +70,7 @@ const char* viscosityName(ViscosityChoice v);
 const char* momentumName(MomentumChoice m);
 const char* diffusionName(DiffusionChoice d);
 const char* boundaryName(BoundaryChoice b);
+const char* precisionName(PrecisionChoice p);
 
 struct FeatureKey
 {
@@ -69,11 +80,12 @@ struct FeatureKey
     MomentumChoice momentum = MomentumChoice::standard;
     DiffusionChoice diffusion = DiffusionChoice::none;
     BoundaryChoice boundary = BoundaryChoice::dynamic;
+    PrecisionChoice precision = PrecisionChoice::doublePrecision;
 
     bool operator==(const FeatureKey& o) const
     {
         return dim == o.dim && kernel == o.kernel && viscosity == o.viscosity && momentum == o.momentum
-            && diffusion == o.diffusion && boundary == o.boundary;
+            && diffusion == o.diffusion && boundary == o.boundary && precision == o.precision;
     }
     // "2D wendlandC2 laminar(harmonic) standard diffusion:none boundary:noSlip"
     std::string name() const;
@@ -82,7 +94,7 @@ struct FeatureKey
 template<class F>
 FeatureKey featureKeyOf()
 {
-    return FeatureKey{F::dim, F::kernel, F::viscosity, F::momentum, F::diffusion, F::boundary};
+    return FeatureKey{F::dim, F::kernel, F::viscosity, F::momentum, F::diffusion, F::boundary, F::precision};
 }
 
 } // namespace sph

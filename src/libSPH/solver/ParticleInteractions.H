@@ -71,12 +71,17 @@ SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const PackedParticle* 
 }
 
 // dv/dt (without body forces), drho/dt and the time-step sigma of particle i.
-// uViscous: the velocity the viscous term sees (walls: their model's).
+// uViscous: the velocity the viscous term sees (walls: their model's). The
+// pair terms are evaluated in F::Real (double, or float with
+// precision float): positions and r_ij come in double and are converted
+// after the subtraction, so float loses nothing of a position's accuracy.
 template<class F>
 SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedParticle* P, const Vector* uViscous,
                             const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out)
 {
-    using K = typename F::Kernel;
+    using R = typename F::Real;
+    using V = VectorT<R>;
+    using K = typename F::PairKernel;
     const PackedParticle self = P[i];
     const bool iWall = isBoundaryKind(self.kind);
     if (iWall && F::boundary == BoundaryChoice::noSlip)
@@ -86,28 +91,31 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
         out.sigma[i] = 0;
         return;
     }
-    const Vector xi = self.x;
-    const Vector ui = self.u;
-    const double rhoi = self.rho, pi = self.p, ci = self.c, hi = self.h;
+    const V ui = vectorCast<R>(self.u);
+    const R rhoi = R(self.rho), pi = R(self.p), ci = R(self.c), hi = R(self.h);
     const int phi = self.phase;
     const PhaseConstants& phasei = phases[phi];
-    Vector acc, accViscous;
-    double drho = 0, sigma = 0, moment = 0;
+    V acc, accViscous;
+    R drho = 0, sigma = 0, moment = 0;
 
-    grid.forEachNeighbour(i, xi, PackedPositions{P}, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+    const double radius = F::Kernel::support * k.hMax;
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, radius, [&](int j, const Vector& rijD, double r2D) {
         const PackedParticle& pj = P[j];
-        const double hij = 0.5 * (hi + pj.h);
-        const double r = std::sqrt(r2);
+        const R hij = R(0.5) * (hi + R(pj.h));
+        const R r2 = R(r2D);
+        const R r = std::sqrt(r2);
         if (r >= K::support * hij)
         {
             return;
         }
-        const Vector gradW = K::gradFactor(r, hij) * rij;
+        const V rij = vectorCast<R>(rijD);
+        const V gradW = K::gradFactor(r, hij) * rij;
         const bool jWall = isBoundaryKind(pj.kind);
-        const Vector vij = ui - pj.u;
-        const double continuity = F::momentum == MomentumChoice::multiphase
-            ? continuityTermVolume(rhoi, pj.m, pj.rho, vij, gradW)
-            : continuityTerm(pj.m, vij, gradW);
+        const V vij = ui - vectorCast<R>(pj.u);
+        const R mj = R(pj.m), rhoj = R(pj.rho);
+        const R continuity = F::momentum == MomentumChoice::multiphase
+            ? continuityTermVolume<R>(rhoi, mj, rhoj, vij, gradW)
+            : continuityTerm<R>(mj, vij, gradW);
         if (iWall)
         {
             // Dynamic boundary particles (Crespo et al. 2007): their density
@@ -123,53 +131,53 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
         {
             if (!jWall && pj.phase == phi)
             {
-                double drhoji = pj.rho - rhoi;
+                R drhoji = rhoj - rhoi;
                 if constexpr (F::diffusion == DiffusionChoice::fourtakas)
                 {
-                    drhoji -= hydrostaticDensityDifference(phasei.rho0, phasei.B, phasei.gamma,
-                                                           -dot(k.bodyAcceleration, rij));
+                    drhoji -= hydrostaticDensityDifference<R>(R(phasei.rho0), R(phasei.B), R(phasei.gamma),
+                                                              R(-dot(k.bodyAcceleration, rijD)));
                 }
-                drho += densityDiffusionTerm(k.delta * hij * phasei.c0, drhoji, pj.m, pj.rho, rij, r2, hij, gradW);
+                drho += densityDiffusionTerm<R>(R(k.delta) * hij * R(phasei.c0), drhoji, mj, rhoj, rij, r2, hij, gradW);
             }
         }
-        double viscousPi = 0;
+        R viscousPi = 0;
         if constexpr (!F::laminar)
         {
-            const double alpha = 0.5 * (phasei.alpha + phases[pj.phase].alpha);
-            viscousPi = artificialViscosityPi(alpha, hij, ci, pj.c, rhoi, pj.rho, vij, rij, r2);
+            const R alpha = R(0.5) * R(phasei.alpha + phases[pj.phase].alpha);
+            viscousPi = artificialViscosityPi<R>(alpha, hij, ci, R(pj.c), rhoi, rhoj, vij, rij, r2);
         }
         if constexpr (F::momentum == MomentumChoice::standard)
         {
-            acc += pressureTermStandard(pj.m, pi, rhoi, pj.p, pj.rho, viscousPi, gradW);
+            acc += pressureTermStandard<R>(mj, pi, rhoi, R(pj.p), rhoj, viscousPi, gradW);
         }
         else
         {
-            acc += pressureTermMultiphase(pj.m, pi, rhoi, pj.p, pj.rho, viscousPi, gradW);
+            acc += pressureTermMultiphase<R>(mj, pi, rhoi, R(pj.p), rhoj, viscousPi, gradW);
         }
         if constexpr (F::laminar)
         {
             // A wall takes the viscosity of the fluid it touches.
-            const double muj = jWall ? phasei.mu : phases[pj.phase].mu;
-            const double mubar = interfaceViscosity<F::mean>(phasei.mu, muj);
-            const Vector uj = jWall ? uViscous[j] : pj.u;
-            accViscous += laminarViscosityTerm(pj.m, mubar, rhoi, pj.rho, hij, rij, r2, gradW, ui - uj);
+            const R muj = R(jWall ? phasei.mu : phases[pj.phase].mu);
+            const R mubar = interfaceViscosity<F::mean, R>(R(phasei.mu), muj);
+            const V uj = vectorCast<R>(jWall ? uViscous[j] : pj.u);
+            accViscous += laminarViscosityTerm<R>(mj, mubar, rhoi, rhoj, hij, rij, r2, gradW, ui - uj);
             if constexpr (F::laplacianCorrection)
             {
-                moment += laplacianMoment(pj.m / pj.rho, hij, rij, r2, gradW);
+                moment += laplacianMoment<R>(mj / rhoj, hij, rij, r2, gradW);
             }
         }
-        const double s = std::fabs(hij * dot(vij, rij) / (r2 + 0.01 * hij * hij));
+        const R s = std::fabs(hij * dot(vij, rij) / (r2 + R(0.01) * hij * hij));
         sigma = s > sigma ? s : sigma;
     });
     if constexpr (F::laplacianCorrection)
     {
         if (moment < 0)
         {
-            accViscous *= -F::dim / moment;
+            accViscous *= R(-F::dim) / moment;
         }
     }
     acc += accViscous;
-    out.ace[i] = iWall ? Vector() : acc;
+    out.ace[i] = iWall ? Vector() : vectorCast<double>(acc);
     out.arho[i] = drho;
     out.sigma[i] = sigma;
 }

@@ -89,6 +89,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     s.verletCorrectorInterval = schemes.getCheckOrDefault<int>(
         "verletCorrectorInterval", 40, [](const int& n) { return n > 0; }, "a positive number of steps");
     s.features.momentum = choose<MomentumChoice>(schemes, "momentum", {"standard", "multiphase"}, "standard");
+    s.features.precision = choose<PrecisionChoice>(schemes, "precision", {"double", "float"}, "double");
 
     const Dictionary& visc = schemes.subDict("viscosity");
     const std::string vtype = visc.getChoice("type", {"artificial", "laminar"});
@@ -215,6 +216,9 @@ void SolverSettings::print(std::ostream& os) const
     }
     os << '\n'
        << "    boundary          " << boundaryName(features.boundary) << '\n'
+       << "    precision         " << precisionName(features.precision)
+       << (features.precision == PrecisionChoice::floatPrecision ? " (pair terms; state and positions in double)" : "")
+       << '\n'
        << "    shifting          ";
     if (shifting)
     {
