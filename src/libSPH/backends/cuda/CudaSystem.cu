@@ -21,7 +21,6 @@
 #include <thrust/transform_reduce.h>
 
 #include <cfloat>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>

@@ -56,13 +56,6 @@ public:
         cudaCheck(cudaMemcpy(host, p_, n_ * sizeof(T), cudaMemcpyDeviceToHost), "copy from the GPU");
     }
 
-    T element(std::size_t i) const
-    {
-        T v;
-        cudaCheck(cudaMemcpy(&v, p_ + i, sizeof(T), cudaMemcpyDeviceToHost), "copy from the GPU");
-        return v;
-    }
-
     void swap(DeviceArray& o) noexcept
     {
         std::swap(p_, o.p_);
