@@ -194,7 +194,7 @@ TEST(SPHSystem, unsupportedCombinationListsTheSupportedOnes)
     {
         EXPECT_NE(e.message().find("2D kernel:wendlandC2"), std::string::npos);
     }
-    EXPECT_EQ(supportedFeatureKeys().size(), 240u);
+    EXPECT_EQ(supportedFeatureKeys().size(), 480u);  // 2 dimensions x 2 kernels x 120 (both precisions)
 }
 
 // 3-D: a still water column in a box of dynamic-boundary walls, and momentum
