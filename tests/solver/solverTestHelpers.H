@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <utility>
 
 namespace sph::testing
@@ -49,6 +50,29 @@ inline std::pair<Vector, double> momentumAndScale(const ParticleFields& f)
         scale += f.mass[i] * mag(f.U[i]);
     }
     return {P, scale};
+}
+
+// 20 x 20 fluid particles of two phases (phase 1 in the lower half) at
+// spacing 0.05 in the unit periodic box, moved off the lattice by up to
+// 0.2 jitter spacings, with random velocities (|u_x|, |u_y| < 0.2 m/s) and
+// densities within 0.2 % of rho0: a disordered state for the conservation
+// and agreement tests.
+inline ParticleFields disorderedTwoPhaseBox(const SolverSettings& s, unsigned seed, double jitter, double h)
+{
+    const double dp = 0.05;
+    ParticleFields f;
+    f.phaseNames = s.phaseNames;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 20; ++i)
+        {
+            const int ph = j < 10 ? 1 : 0;
+            const Vector x((i + 0.5 + jitter * u(rng)) * dp, (j + 0.5 + jitter * u(rng)) * dp, 0);
+            f.append(x, Vector(u(rng), u(rng), 0), s.phases[ph].rho0 * (1 + 0.01 * u(rng)), 0,
+                     s.phases[ph].rho0 * dp * dp, h, ph, 0);
+        }
+    return f;
 }
 
 // Steps until at least endTime has passed; returns the time reached.

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 using namespace sph;
 
@@ -38,20 +37,7 @@ SolverSettings periodicBox(PrecisionChoice precision, ViscosityChoice viscosity)
 
 ParticleFields disorderedParticles(const SolverSettings& s)
 {
-    const double dp = 0.05;
-    ParticleFields f;
-    f.phaseNames = s.phaseNames;
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-0.2, 0.2);
-    for (int j = 0; j < 20; ++j)
-        for (int i = 0; i < 20; ++i)
-        {
-            const int ph = j < 10 ? 1 : 0;
-            const Vector x((i + 0.5 + 0.1 * u(rng)) * dp, (j + 0.5 + 0.1 * u(rng)) * dp, 0);
-            f.append(x, Vector(u(rng), u(rng), 0), s.phases[ph].rho0 * (1 + 0.01 * u(rng)), 0,
-                     s.phases[ph].rho0 * dp * dp, 1.3 * dp, ph, 0);
-        }
-    return f;
+    return sph::testing::disorderedTwoPhaseBox(s, 11, 0.1, 1.3 * 0.05);
 }
 
 class FloatPrecision : public ::testing::TestWithParam<ViscosityChoice>

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 using namespace sph;
 using sph::testing::maxFluidSpeed;
@@ -81,19 +80,7 @@ TEST_P(MultiphaseMomentum, isConservedInAPeriodicBox)
     s.phases.phase[0] = phaseWithB(1000, 7, B, 0.1);
     s.phases.phase[1] = phaseWithB(1800, 7, B, 0.1);
     s.phaseNames = {"light", "heavy"};
-    ParticleFields f;
-    f.phaseNames = s.phaseNames;
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-0.2, 0.2);
-    for (int j = 0; j < 20; ++j)
-        for (int i = 0; i < 20; ++i)
-        {
-            const int ph = j < 10 ? 1 : 0;
-            const Vector x((i + 0.5 + 0.5 * u(rng)) * dp, (j + 0.5 + 0.5 * u(rng)) * dp, 0);
-            f.append(x, Vector(u(rng), u(rng), 0), s.phases[ph].rho0 * (1 + 0.01 * u(rng)), 0,
-                     s.phases[ph].rho0 * dp * dp, s.h0, ph, 0);
-        }
-    SPHSystem sys(f, s);
+    SPHSystem sys(sph::testing::disorderedTwoPhaseBox(s, 11, 0.5, s.h0), s);
     const auto [before, scale] = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.05);
     const Vector after = sph::testing::momentumAndScale(sys.fields()).first;

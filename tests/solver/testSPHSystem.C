@@ -128,19 +128,7 @@ TEST_P(PeriodicMomentum, isConservedWithoutWalls)
     s.phases.phase[0] = phase(1000, 10, 1e-3, 0.1);
     s.phases.phase[1] = phase(1500, 10, 2e-3, 0.1);
     s.phaseNames = {"a", "b"};
-    ParticleFields f;
-    f.phaseNames = s.phaseNames;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-0.2, 0.2);
-    for (int j = 0; j < 20; ++j)
-        for (int i = 0; i < 20; ++i)
-        {
-            const int ph = j < 10 ? 1 : 0;
-            const Vector x((i + 0.5 + 0.1 * u(rng)) * dp, (j + 0.5 + 0.1 * u(rng)) * dp, 0);
-            f.append(x, Vector(u(rng), u(rng), 0), s.phases[ph].rho0 * (1 + 0.01 * u(rng)), 0,
-                     s.phases[ph].rho0 * dp * dp, 1.3 * dp, ph, 0);
-        }
-    SPHSystem sys(f, s);
+    SPHSystem sys(sph::testing::disorderedTwoPhaseBox(s, 7, 0.1, 1.3 * dp), s);
     const auto before = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.05);
     const auto after = sph::testing::momentumAndScale(sys.fields());
