@@ -120,13 +120,12 @@ void damBreak(Builder& b, double target)
     {
         dp = std::cbrt((fluidVolume + 4 * dp * wallArea) / target);
     }
-    b.dp = dp;
-    b.h = 2 * dp;
     const int layers = 4;
     const int nx = static_cast<int>(std::lround(Lx / dp)), ny = static_cast<int>(std::lround(Ly / dp)),
               nz = static_cast<int>(std::lround(Lz / dp));
     const double dx = Lx / nx, dy = Ly / ny, dz = Lz / nz;
     b.dp = std::cbrt(dx * dy * dz);
+    b.h = 2 * b.dp;
     const double rho0 = b.phases[water].rho0;
     auto inObstacle = [](const Vector& x) {
         return x.x > 0.6635 && x.x < 0.8245 && x.y > 0.2985 && x.y < 0.7015 && x.z < 0.161;
