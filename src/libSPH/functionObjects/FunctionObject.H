@@ -27,7 +27,6 @@ public:
     explicit LazyFields(std::function<const ParticleFields&()> get) : get_(std::move(get)) {}
 
     operator const ParticleFields&() const { return direct_ ? *direct_ : get_(); }
-    const ParticleFields& get() const { return *this; }
 
 private:
     const ParticleFields* direct_ = nullptr;
