@@ -2,6 +2,7 @@
 # builds on a GPU host without a package registry.
 file(GLOB SPH_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.C
+    ${CMAKE_CURRENT_SOURCE_DIR}/boundaries/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.C
     ${CMAKE_CURRENT_SOURCE_DIR}/models/*.C
@@ -28,6 +29,7 @@ endif()
 target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/core
+    ${CMAKE_CURRENT_SOURCE_DIR}/boundaries
     ${CMAKE_CURRENT_SOURCE_DIR}/fields
     ${CMAKE_CURRENT_SOURCE_DIR}/kernels
     ${CMAKE_CURRENT_SOURCE_DIR}/models

@@ -1,6 +1,6 @@
 # The applications run as a user runs them: exit status, messages, and
 # what is (not) left on disk.
-add_executable(testApplications testApplications.C testSolverApp.C)
+add_executable(testApplications testApplications.C testSolverApp.C testOpenBoundaryApp.C)
 target_link_libraries(testApplications SPH GTest::gtest_main)
 set_target_properties(testApplications PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(testApplications PRIVATE

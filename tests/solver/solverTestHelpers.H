@@ -84,7 +84,7 @@ inline double run(SPHSystem& sys, double endTime, long* steps = nullptr)
     long n = 0;
     while (t < endTime)
     {
-        t += sys.step(++n, limits, [](double dt) { return dt; }).deltaT;
+        t += sys.step(++n, t, limits, [](double dt) { return dt; }).deltaT;
     }
     if (steps)
     {

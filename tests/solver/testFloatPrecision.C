@@ -60,8 +60,8 @@ TEST_P(FloatPrecision, agreesWithDoubleToFloatAccuracy)
     fixed.fixedDeltaT = 2e-4;
     for (long k = 1; k <= 20; ++k)
     {
-        d.step(k, fixed, [](double dt) { return dt; });
-        f.step(k, fixed, [](double dt) { return dt; });
+        d.step(k, 0.0, fixed, [](double dt) { return dt; });
+        f.step(k, 0.0, fixed, [](double dt) { return dt; });
     }
     const double uMax = sph::testing::maxFluidSpeed(d.fields());
     double du = 0, dx = 0;

@@ -159,7 +159,7 @@ TEST(SPHSystem, brokenStateNamesTheParticle)
     TimeStepLimits limits;
     try
     {
-        sys.step(1, limits, [](double dt) { return dt; });
+        sys.step(1, 0.0, limits, [](double dt) { return dt; });
         FAIL() << "a NaN velocity went through";
     }
     catch (const FatalError& e)

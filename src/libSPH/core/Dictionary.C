@@ -371,7 +371,9 @@ std::vector<std::string> Dictionary::unusedKeys(bool recursive) const
     std::vector<std::string> unused;
     for (const auto& e : entries_)
     {
-        if (e.keyword() == "FoamFile")
+        // The header, and plain entries of an #include-d file: such a file
+        // holds parameters that several dictionaries share, each using some.
+        if (e.keyword() == "FoamFile" || (!e.isDict() && e.fileName() != fileName()))
         {
             continue;
         }

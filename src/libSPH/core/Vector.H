@@ -29,6 +29,7 @@ template<class S> SPH_HD constexpr VectorT<S> operator*(S s, const VectorT<S>& a
 template<class S> SPH_HD constexpr VectorT<S> operator*(const VectorT<S>& a, S s) { return {s * a.x, s * a.y, s * a.z}; }
 template<class S> SPH_HD constexpr VectorT<S> operator/(const VectorT<S>& a, S s) { return {a.x / s, a.y / s, a.z / s}; }
 template<class S> SPH_HD constexpr S dot(const VectorT<S>& a, const VectorT<S>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template<class S> SPH_HD constexpr VectorT<S> cross(const VectorT<S>& a, const VectorT<S>& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 template<class S> SPH_HD constexpr S magSqr(const VectorT<S>& a) { return dot(a, a); }
 template<class S> SPH_HD inline S mag(const VectorT<S>& a) { return std::sqrt(magSqr(a)); }
 template<class S> SPH_HD constexpr bool operator==(const VectorT<S>& a, const VectorT<S>& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }

@@ -61,7 +61,7 @@ void ParticleFields::append(const Vector& x, const Vector& u, double rho_, doubl
 template<class T>
 static void permuteOne(std::vector<T>& v, const std::vector<int>& order)
 {
-    std::vector<T> out(v.size());
+    std::vector<T> out(order.size());
     const long n = static_cast<long>(order.size());
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < n; ++k)
@@ -72,6 +72,11 @@ static void permuteOne(std::vector<T>& v, const std::vector<int>& order)
 }
 
 void ParticleFields::permute(const std::vector<int>& order)
+{
+    select(order);
+}
+
+void ParticleFields::select(const std::vector<int>& order)
 {
     permuteOne(position, order);
     permuteOne(U, order);

@@ -37,6 +37,9 @@ struct ParticleFields
 
     // Reorders every field: particle k of the result is particle order[k].
     void permute(const std::vector<int>& order);
+    // The same for any list of particles: particle k of the result is
+    // particle order[k] (some may be left out, some repeated).
+    void select(const std::vector<int>& order);
 
     // Throws FatalError naming the field whose length differs.
     void checkSizes() const;

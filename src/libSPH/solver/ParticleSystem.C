@@ -91,6 +91,25 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
             hi[a] = std::max(hi[a], x[a]);
         }
     }
+    // The open boundaries' buffers (an outlet's may start empty).
+    for (const OpenBoundaryZone& z : settings.openBoundaries)
+    {
+        for (const double a : {-z.halfWidth1, z.halfWidth1})
+        {
+            for (const double b : {-z.halfWidth2, z.halfWidth2})
+            {
+                for (const double c : {0.0, z.depth})
+                {
+                    const Vector x = z.origin + a * z.tangent1 + b * z.tangent2 + c * z.normal;
+                    for (int k = 0; k < settings.dimensions; ++k)
+                    {
+                        lo[k] = std::min(lo[k], x[k]);
+                        hi[k] = std::max(hi[k], x[k]);
+                    }
+                }
+            }
+        }
+    }
     for (int a = 0; a < 3; ++a)
     {
         const double margin = std::max(0.5 * (hi[a] - lo[a]), 10 * bounds.hMax);

@@ -4,6 +4,7 @@
 // once at start-up. The host-side logic both backends share (set-up
 // checks, the time-step choice, the message on a broken state) is here, so
 // that they stop, limit and report alike.
+#include "OpenBoundaries.H"
 #include "ParticleFields.H"
 #include "RateEvaluator.H"
 #include "SolverSettings.H"
@@ -34,10 +35,11 @@ class ParticleSystem
 public:
     virtual ~ParticleSystem() = default;
 
-    // Advances one step of the time scheme. adjustForWrite may shorten the
-    // step so that it lands on a write time. Throws FatalError (the state
-    // stays at the start of the step) on a NaN or a particle escaping.
-    virtual StepReport step(long index, const TimeStepLimits& limits,
+    // Advances one step of the time scheme from time t. adjustForWrite may
+    // shorten the step so that it lands on a write time. Throws FatalError
+    // (the state stays at the start of the step) on a NaN or a particle
+    // escaping.
+    virtual StepReport step(long index, double t, const TimeStepLimits& limits,
                             const std::function<double(double)>& adjustForWrite) = 0;
 
     // The current state on the host (a GPU backend copies it back on demand).
@@ -52,6 +54,8 @@ public:
     // Where the time went (GPU: neighbour search, interactions, integration);
     // empty where the backend does not measure it.
     virtual std::string timingReport() const { return ""; }
+    // What crossed the open boundaries so far (null without any).
+    virtual const OpenBoundaryCounts* openBoundaryCounts() const { return nullptr; }
 };
 
 enum class DeviceChoice { cpu, cuda, automatic };

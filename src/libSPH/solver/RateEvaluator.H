@@ -4,6 +4,7 @@
 // and the loops inside are compiled for it.
 #include "CellList.H"
 #include "InteractionFeatures.H"
+#include "OpenBoundaryZone.H"
 #include "ParticleRates.H"
 
 #include <memory>
@@ -36,6 +37,13 @@ public:
     // interface normal when normal is not null.
     virtual void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                                   double hMax, Vector* gradC, double* divR, Vector* normal) const = 0;
+
+    // Open boundaries: rho and U of the buffer particles (zoneOf[i] >= 0),
+    // extrapolated from the fluid (in.p must hold the pressures).
+    virtual void bufferState(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
+                             const PhaseTable& phases, const OpenBoundaryZone* zones, const int* zoneOf,
+                             const Vector& g, double hMax, const Vector* uInlet, double t, double* rho,
+                             Vector* u) const = 0;
 
     // dv/dt (without body forces) and drho/dt of every particle.
     virtual void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

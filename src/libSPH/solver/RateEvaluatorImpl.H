@@ -3,6 +3,7 @@
 // loop per pass, each calling the per-particle function the CUDA kernels
 // call too (ParticleInteractions.H).
 #include "DistributionPasses.H"
+#include "OpenBoundaryPasses.H"
 #include "ParticleInteractions.H"
 #include "RateEvaluator.H"
 
@@ -48,6 +49,13 @@ public:
                           Vector* gradC, double* divR, Vector* normal) const override
     {
         shiftingGradientPass<K>(cells, x, in, hMax, gradC, divR, normal);
+    }
+
+    void bufferState(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
+                     const PhaseTable& phases, const OpenBoundaryZone* zones, const int* zoneOf, const Vector& g,
+                     double hMax, const Vector* uInlet, double t, double* rho, Vector* u) const override
+    {
+        bufferStatePass<K>(cells, x, in, phases, zones, zoneOf, g, hMax, uInlet, t, rho, u);
     }
 
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

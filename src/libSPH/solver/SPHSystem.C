@@ -1,4 +1,5 @@
 #include "SPHSystem.H"
+#include "OpenBoundaryState.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
 #include "TaitEquationOfState.H"
@@ -16,17 +17,12 @@ namespace sph
 {
 
 SPHSystem::SPHSystem(ParticleFields fields, const SolverSettings& settings)
-    : settings_(settings), f_(std::move(fields)), evaluator_(makeRateEvaluator(settings.features))
+    : settings_(settings), f_(std::move(fields)), evaluator_(makeRateEvaluator(settings.features)),
+      open_(settings.openBoundaries, settings.dp)
 {
+    open_.prepare(f_);
     bounds_ = prepareParticles(f_, settings_);
     hMax_ = bounds_.hMax;
-    const std::size_t n = f_.size();
-    p_.resize(n);
-    c_.resize(n);
-    uViscous_.resize(n);
-    ace_.resize(n);
-    arho_.resize(n);
-    sigma_.resize(n);
 }
 
 double SPHSystem::searchRadius() const
@@ -37,6 +33,39 @@ double SPHSystem::searchRadius() const
 std::string SPHSystem::backendName() const
 {
     return "OpenMP, " + std::to_string(omp_get_max_threads()) + " threads";
+}
+
+RateInputs SPHSystem::stateInputs(const std::vector<Vector>& x, const std::vector<Vector>& u,
+                                  const std::vector<double>& rho)
+{
+    const int n = static_cast<int>(f_.size());
+    // Open boundaries change the particle count between steps.
+    p_.resize(f_.size());
+    c_.resize(f_.size());
+    uViscous_.resize(f_.size());
+    const PhaseTable& phases = settings_.phases;
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        const PhaseConstants& ph = phases[f_.phase[static_cast<std::size_t>(i)]];
+        const TaitEquationOfState eos(ph.rho0, ph.gamma, ph.B);
+        p_[static_cast<std::size_t>(i)] = eos.pressure(rho[static_cast<std::size_t>(i)]);
+        c_[static_cast<std::size_t>(i)] = eos.soundSpeed(rho[static_cast<std::size_t>(i)]);
+        uViscous_[static_cast<std::size_t>(i)] = u[static_cast<std::size_t>(i)];
+    }
+    RateInputs in;
+    in.n = n;
+    in.x = x.data();
+    in.u = u.data();
+    in.rho = rho.data();
+    in.p = p_.data();
+    in.c = c_.data();
+    in.m = f_.mass.data();
+    in.h = f_.h.data();
+    in.phase = f_.phase.data();
+    in.kind = f_.kind.data();
+    in.uViscous = uViscous_.data();
+    return in;
 }
 
 void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho)
@@ -50,29 +79,10 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
     }
     cellsMatchPositions_ = false;
     const PhaseTable& phases = settings_.phases;
-
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i)
-    {
-        const PhaseConstants& ph = phases[f_.phase[static_cast<std::size_t>(i)]];
-        const TaitEquationOfState eos(ph.rho0, ph.gamma, ph.B);
-        p_[static_cast<std::size_t>(i)] = eos.pressure(rho[static_cast<std::size_t>(i)]);
-        c_[static_cast<std::size_t>(i)] = eos.soundSpeed(rho[static_cast<std::size_t>(i)]);
-        uViscous_[static_cast<std::size_t>(i)] = u[static_cast<std::size_t>(i)];
-    }
-
-    RateInputs in;
-    in.n = n;
-    in.x = x.data();
-    in.u = u.data();
-    in.rho = rho.data();
-    in.p = p_.data();
-    in.c = c_.data();
-    in.m = f_.mass.data();
-    in.h = f_.h.data();
-    in.phase = f_.phase.data();
-    in.kind = f_.kind.data();
-    in.uViscous = uViscous_.data();
+    const RateInputs in = stateInputs(x, u, rho);
+    ace_.resize(f_.size());
+    arho_.resize(f_.size());
+    sigma_.resize(f_.size());
 
     RateCoefficients k;
     k.bodyAcceleration = settings_.g + settings_.bodyForce;
@@ -246,9 +256,38 @@ Vector SPHSystem::shift(std::size_t s, double dt) const
     return shiftingDisplacement(settings_.shiftingCoeffs, f_.h[s], mag(f_.U[s]), dt, gradC_[s], divR_[s], normal);
 }
 
-StepReport SPHSystem::step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+void SPHSystem::updateBuffers(double t)
 {
+    const int n = static_cast<int>(f_.size());
+    const std::vector<OpenBoundaryZone>& zones = open_.zones();
+    const double tolerance = 0.5 * settings_.dp;
+    zoneOf_.resize(f_.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i)
+    {
+        const std::size_t s = static_cast<std::size_t>(i);
+        const bool buffer = f_.kind[s] == static_cast<int>(ParticleKind::inlet)
+            || f_.kind[s] == static_cast<int>(ParticleKind::outlet);
+        zoneOf_[s] = buffer ? bufferZoneOf(f_.position[s], zones.data(), static_cast<int>(zones.size()), tolerance) : -1;
+    }
+    const RateInputs in = stateInputs(f_.position, f_.U, f_.rho);
+    evaluator_->bufferState(cells_, f_.position, in, settings_.phases, zones.data(), zoneOf_.data(),
+                            settings_.g + settings_.bodyForce, hMax_, f_.extraVectors[inletVelocityName()].data(), t,
+                            f_.rho.data(), f_.U.data());
+}
+
+StepReport SPHSystem::step(long index, double t, const TimeStepLimits& limits,
+                           const std::function<double(double)>& adjust)
+{
+    if (!open_.empty() && index % settings_.openBoundaryTransferInterval == 0)
+    {
+        open_.transfer(f_);
+    }
     reorderByCell();
+    if (!open_.empty())
+    {
+        updateBuffers(t);
+    }
     if (settings_.variableSmoothingLength)
     {
         updateSmoothingLength();
@@ -283,7 +322,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const ParticleUpdate r = symplecticPredictor(isFluidKind(f_.kind[s]), dynamicWalls, dt, f_.position[s], f_.U[s],
+        const ParticleUpdate r = symplecticPredictor(f_.kind[s], dynamicWalls, dt, f_.position[s], f_.U[s],
                                                      f_.rho[s], ace_[s], arho_[s], settings_.periodic);
         xHalf_[s] = r.x;
         uHalf_[s] = r.u;
@@ -297,7 +336,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const ParticleUpdate r = symplecticCorrector(isFluidKind(f_.kind[s]), dynamicWalls, dt, phases[f_.phase[s]].rho0,
+        const ParticleUpdate r = symplecticCorrector(f_.kind[s], dynamicWalls, dt, phases[f_.phase[s]].rho0,
                                                      f_.position[s], f_.U[s], f_.rho[s], rhoHalf_[s], ace_[s], arho_[s],
                                                      shift(s, dt), settings_.periodic);
         xNew_[s] = r.x;
@@ -326,7 +365,7 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
-        const ParticleUpdate r = verletUpdate(isFluidKind(f_.kind[s]), dynamicWalls, euler, dt, phases[f_.phase[s]].rho0,
+        const ParticleUpdate r = verletUpdate(f_.kind[s], dynamicWalls, euler, dt, phases[f_.phase[s]].rho0,
                                               f_.position[s], f_.U[s], f_.rho[s], uPrev[s], rhoPrev[s], ace_[s],
                                               arho_[s], shift(s, dt), settings_.periodic);
         xNew_[s] = r.x;

@@ -3,6 +3,7 @@
 // interactions (through the RateEvaluator compiled for the case), body
 // forces, the time-step limits and the time schemes (symplectic, Verlet).
 #include "CellList.H"
+#include "OpenBoundaries.H"
 #include "ParticleSystem.H"
 
 #include <functional>
@@ -21,7 +22,8 @@ public:
     // Advances one step of the time scheme. adjustForWrite may shorten the
     // step so that it lands on a write time. Throws FatalError (the state
     // stays at the start of the step) on a NaN or a particle escaping.
-    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjustForWrite) override;
+    StepReport step(long index, double t, const TimeStepLimits& limits,
+                    const std::function<double(double)>& adjustForWrite) override;
 
     const ParticleFields& fields() const override { return f_; }
     // The fields as written: p from the equation of state, Verlet's previous level.
@@ -35,15 +37,25 @@ public:
     // The kernel support radius at the largest h.
     double searchRadius() const;
 
+    const OpenBoundaryCounts* openBoundaryCounts() const override
+    {
+        return open_.empty() ? nullptr : &open_.totals();
+    }
+
     // Smallest time step the limits allow now (for the log before a run).
     double stableDeltaT(const TimeStepLimits& limits, std::string* limitedBy = nullptr);
 
 private:
+    // The equation of state at rho (p_, c_) and the inputs of the pair loops.
+    RateInputs stateInputs(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho);
     void evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho);
     double deltaT(const TimeStepLimits& limits, std::string& limitedBy) const;
     // Rates at the current state and the step they allow (both schemes start so).
     StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     void reorderByCell();
+    // Open boundaries, on the sorted particles: the buffer particles' density
+    // and velocity from the fluid at time t.
+    void updateBuffers(double t);
     // Multiphase model, once per step on the sorted particles: h from the
     // pilot density (eqs. 17-20), then grad C and div r for shifting.
     void updateSmoothingLength();
@@ -64,6 +76,8 @@ private:
     CellList cells_;
     bool cellsMatchPositions_ = false;  // cells_ built for f_.position as it is now
     SystemBounds bounds_;
+    OpenBoundaryTransfer open_;
+    std::vector<int> zoneOf_;  // the open-boundary zone of each buffer particle, else -1
     double hMax_ = 0;
     double cellRadius_ = 0;  // the radius cells_ was built for
 

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <csignal>
 #include <iomanip>
+#include <memory>
+#include <optional>
 #include <sys/stat.h>
 
 namespace sph
@@ -108,6 +110,12 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
     limits_.adjust = controls_.adjustTimeStep;
     limits_.fixedDeltaT = controls_.deltaT;
     monitor_ = std::make_unique<RunMonitor>(time_, controls_.endTime, system_->size(), progressInterval);
+    if (const OpenBoundaryCounts* counts = system_->openBoundaryCounts())
+    {
+        openMonitor_ = std::make_unique<OpenBoundaryMonitor>(settings_.openBoundaryNames, settings_.openBoundaries,
+                                                             caseDir_, start);
+        openMonitor_->update(log_, time_, *counts, system_->size());
+    }
 
     if (time_ >= controls_.endTime * (1 - 1e-12))
     {
@@ -196,7 +204,17 @@ RunState SolverCase::runState(bool writeTime) const
 {
     const RateEvaluator& ev = system_->evaluator();
     const ParticleSystem* system = system_.get();
-    RunState state{LazyFields([system]() -> const ParticleFields& { return system->fields(); }),
+    // The fields as written (p from the equation of state), fetched once
+    // and only when a function object samples them.
+    auto cache = std::make_shared<std::optional<ParticleFields>>();
+    const LazyFields fields([system, cache]() -> const ParticleFields& {
+        if (!*cache)
+        {
+            *cache = system->fieldsForWrite();
+        }
+        return **cache;
+    });
+    RunState state{fields,
                    time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_, settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
                    settings_.periodic};
     state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
@@ -235,7 +253,7 @@ void SolverCase::advance()
     StepReport report;
     try
     {
-        report = system_->step(index_ + 1, limits_, [this](double dt) { return adjustForWrite(dt); });
+        report = system_->step(index_ + 1, time_, limits_, [this](double dt) { return adjustForWrite(dt); });
     }
     catch (const FatalError&)
     {
@@ -296,6 +314,10 @@ void SolverCase::advance()
     {
         log_ << "Time = " << timeName(time_, controls_.timePrecision) << "  step " << index_ << "  deltaT "
              << std::setprecision(6) << report.deltaT << " (" << report.limitedBy << ")\n";
+        if (openMonitor_ && stepsDone_ > 1)
+        {
+            openMonitor_->update(log_, time_, *system_->openBoundaryCounts(), system_->size());
+        }
     }
     if (writeTime)
     {

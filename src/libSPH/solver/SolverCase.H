@@ -6,6 +6,7 @@
 // controlDict is re-read while running), SIGINT/SIGTERM, a NaN, an escaping
 // particle or a collapsing time step.
 #include "FunctionObject.H"
+#include "OpenBoundaryMonitor.H"
 #include "RunMonitor.H"
 #include "ParticleSystem.H"
 #include "SolverSettings.H"
@@ -61,6 +62,7 @@ private:
     std::unique_ptr<WriteSchedule> schedule_;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
     std::unique_ptr<RunMonitor> monitor_;
+    std::unique_ptr<OpenBoundaryMonitor> openMonitor_;
     TimeStepLimits limits_;
     DeviceChoice device_ = DeviceChoice::automatic;
 

@@ -1,10 +1,12 @@
 #include "SolverSettings.H"
+#include "OpenBoundaries.H"
 #include "TaitEquationOfState.H"
 #include "error.H"
 #include "fileOps.H"
 #include "reportUnusedKeys.H"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace sph
@@ -78,6 +80,41 @@ static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
                 "lambdaMax", 2, [](const double& v) { return v >= 1 && v <= 3; }, "in [1, 3]");
         }
     }
+}
+
+// constant/openBoundaries (optional): the inlet and outlet zones. Their
+// U, p and rho are for sphParticles, which fills the buffers.
+static void readOpenBoundaryZones(const std::string& caseDir, SolverSettings& s)
+{
+    const std::string path = openBoundariesPath(caseDir);
+    if (!isFile(path))
+    {
+        return;
+    }
+    const Dictionary dict = Dictionary::read(path);
+    const double support = 2;  // both kernels: W vanishes beyond 2h
+    const OpenBoundarySet set = readOpenBoundaries(dict, s.dimensions, s.dp, support * s.h0, s.phaseNames);
+    const char* axes = "xyz";
+    for (std::size_t z = 0; z < set.size(); ++z)
+    {
+        for (const char* key : {"U", "p", "rho"})
+        {
+            set.dicts[z]->markUsed(key);
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+            if (s.periodic.periodic[static_cast<std::size_t>(a)] && std::abs(set.zones[z].normal[a]) > 1e-12)
+            {
+                set.dicts[z]->fatal("normal", "Open boundary '" + set.names[z] + "' faces the periodic direction "
+                                                  + std::string(1, axes[a]) + ": an open boundary needs a non-periodic one");
+            }
+        }
+    }
+    s.openBoundaryTransferInterval = dict.getCheckOrDefault<int>(
+        "transferInterval", 10, [](const int& n) { return n > 0; }, "a positive number of steps");
+    reportUnusedKeys(std::cout, dict);
+    s.openBoundaries = set.zones;
+    s.openBoundaryNames = set.names;
 }
 
 SolverSettings SolverSettings::read(const std::string& caseDir, const PhaseProperties& phaseProperties)
@@ -194,6 +231,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
         c.alpha = p.alpha >= 0 ? p.alpha : s.artificialAlpha;
         s.phaseNames.push_back(p.name);
     }
+    readOpenBoundaryZones(caseDir, s);
     return s;
 }
 
@@ -261,6 +299,38 @@ void SolverSettings::print(std::ostream& os) const
         const PhaseConstants& c = phases[i];
         os << "    " << phaseNames[static_cast<std::size_t>(i)] << ": rho0 " << c.rho0 << ", c0 " << c.c0 << ", gamma "
            << c.gamma << ", B " << c.B << ", mu " << c.mu << ", alpha " << c.alpha << '\n';
+    }
+    if (!openBoundaries.empty())
+    {
+        os << "Open boundaries (particles transferred at the planes every " << openBoundaryTransferInterval
+           << " steps):\n";
+    }
+    for (std::size_t z = 0; z < openBoundaries.size(); ++z)
+    {
+        const OpenBoundaryZone& b = openBoundaries[z];
+        const Vector& o = b.origin;
+        const Vector& n = b.normal;
+        os << "    " << openBoundaryNames[z] << ": " << (b.type == OpenBoundaryType::inlet ? "inlet" : "outlet")
+           << ", origin (" << o.x << " " << o.y << " " << o.z << "), outward normal (" << n.x << " " << n.y << " " << n.z
+           << "), width " << 2 * b.halfWidth1;
+        if (dimensions == 3)
+        {
+            os << " x " << 2 * b.halfWidth2;
+        }
+        os << ", buffer depth " << b.depth << ", phase " << phaseNames[static_cast<std::size_t>(b.phase)];
+        if (b.type == OpenBoundaryType::inlet)
+        {
+            os << ", pressure extrapolated, velocity prescribed";
+            if (b.rampTime > 0)
+            {
+                os << " (ramped over " << b.rampTime << " s)";
+            }
+        }
+        else
+        {
+            os << ", pressure " << b.pressure << (b.hydrostatic ? " + hydrostatic" : "") << ", velocity extrapolated";
+        }
+        os << '\n';
     }
 }
 

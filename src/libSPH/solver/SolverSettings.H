@@ -1,10 +1,12 @@
 #pragma once
 // Everything the solver reads besides the particles: system/sphSchemes
 // (numerics, selected by keyword), constant/phaseProperties, constant/g,
-// the optional constant/bodyForce and constant/domain (from sphParticles).
+// the optional constant/bodyForce and constant/openBoundaries, and
+// constant/domain (from sphParticles).
 #include "CellList.H"
 #include "Dictionary.H"
 #include "InteractionFeatures.H"
+#include "OpenBoundaryZone.H"
 #include "PhaseProperties.H"
 #include "ParticleShifting.H"
 #include "PhaseTable.H"
@@ -44,6 +46,11 @@ struct SolverSettings
 
     PhaseTable phases;
     std::vector<std::string> phaseNames;
+
+    // constant/openBoundaries (optional): inlets and outlets
+    std::vector<OpenBoundaryZone> openBoundaries;
+    std::vector<std::string> openBoundaryNames;
+    int openBoundaryTransferInterval = 10;  // steps between transfers at the planes
 
     static SolverSettings read(const std::string& caseDir, const PhaseProperties& phaseProperties);
 

@@ -4,8 +4,11 @@
 // move with the rates; dynamic boundary particles keep their velocity
 // (prescribed) and follow the continuity equation, never below rho0 (as
 // DualSPHysics keeps them, so that walls do not draw fluid in); no-slip
-// walls take the density their model extrapolates.
+// walls take the density their model extrapolates; the buffer particles of
+// open boundaries move with their velocity and keep the density their
+// extrapolation gave at the start of the step.
 #include "NeighbourGrid.H"
+#include "ParticleKind.H"
 
 namespace sph
 {
@@ -17,10 +20,12 @@ struct ParticleUpdate
 };
 
 // Symplectic predictor: half a step with the rates at n.
-SPH_HD inline ParticleUpdate symplecticPredictor(bool fluid, bool dynamicWalls, double dt, const Vector& x,
+SPH_HD inline ParticleUpdate symplecticPredictor(int kind, bool dynamicWalls, double dt, const Vector& x,
                                                  const Vector& u, double rho, const Vector& ace, double arho,
                                                  const PeriodicBox& box)
 {
+    const bool fluid = isFluidKind(kind);
+    dynamicWalls = dynamicWalls && isBoundaryKind(kind);
     const double half = 0.5 * dt;
     ParticleUpdate r;
     r.u = fluid ? u + half * ace : u;
@@ -32,11 +37,13 @@ SPH_HD inline ParticleUpdate symplecticPredictor(bool fluid, bool dynamicWalls, 
 // Symplectic corrector (DualSPHysics' form): v from the half-step rates, x
 // with the mean velocity plus the shift (eq. 15), rho by the exact solution
 // of a linear rate.
-SPH_HD inline ParticleUpdate symplecticCorrector(bool fluid, bool dynamicWalls, double dt, double rho0,
+SPH_HD inline ParticleUpdate symplecticCorrector(int kind, bool dynamicWalls, double dt, double rho0,
                                                  const Vector& x, const Vector& u, double rho, double rhoHalf,
                                                  const Vector& ace, double arho, const Vector& shift,
                                                  const PeriodicBox& box)
 {
+    const bool fluid = isFluidKind(kind);
+    dynamicWalls = dynamicWalls && isBoundaryKind(kind);
     ParticleUpdate r;
     if (fluid || dynamicWalls)
     {
@@ -58,11 +65,13 @@ SPH_HD inline ParticleUpdate symplecticCorrector(bool fluid, bool dynamicWalls, 
 
 // Verlet (Monaghan 1994): leapfrog over two levels, or an Euler step that
 // decouples them every verletCorrectorInterval steps; the shift as eq. 15.
-SPH_HD inline ParticleUpdate verletUpdate(bool fluid, bool dynamicWalls, bool euler, double dt, double rho0,
+SPH_HD inline ParticleUpdate verletUpdate(int kind, bool dynamicWalls, bool euler, double dt, double rho0,
                                           const Vector& x, const Vector& u, double rho, const Vector& uPrev,
                                           double rhoPrev, const Vector& ace, double arho, const Vector& shift,
                                           const PeriodicBox& box)
 {
+    const bool fluid = isFluidKind(kind);
+    dynamicWalls = dynamicWalls && isBoundaryKind(kind);
     ParticleUpdate r;
     if (fluid)
     {

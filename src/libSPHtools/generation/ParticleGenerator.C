@@ -1,5 +1,7 @@
 #include "generation/ParticleGenerator.H"
+#include "OpenBoundaries.H"
 #include "ParticleKind.H"
+#include "generation/BufferZoneShape.H"
 #include "TaitEquationOfState.H"
 #include "error.H"
 #include "geometry/BoxShape.H"
@@ -21,7 +23,8 @@ static std::string str(const Vector& v)
     return "(" + formatScalar(v.x, 6) + " " + formatScalar(v.y, 6) + " " + formatScalar(v.z, 6) + ")";
 }
 
-ParticleGenerator::ParticleGenerator(const Dictionary& dict, const PhaseProperties& phases)
+ParticleGenerator::ParticleGenerator(const Dictionary& dict, const PhaseProperties& phases,
+                                     const Dictionary* openBoundaries)
     : dict_(dict), phases_(phases)
 {
     dims_ = dict.getCheck<int>("dimensions", [](const int& d) { return d == 2 || d == 3; }, "2 or 3");
@@ -50,6 +53,38 @@ ParticleGenerator::ParticleGenerator(const Dictionary& dict, const PhaseProperti
         {
             regions_.push_back(readRegion(walls->subDict(e.keyword()), e.keyword(), true));
         }
+    }
+    if (openBoundaries)
+    {
+        readOpenBoundaries(*openBoundaries);
+    }
+}
+
+// Each zone's buffer as a region (kind inlet or outlet, the zone's phase,
+// its U, p and rho), which may lie outside the domain box like a wall.
+void ParticleGenerator::readOpenBoundaries(const Dictionary& dict)
+{
+    const double support = 2;  // both kernels: W vanishes beyond 2h
+    const OpenBoundarySet set = sph::readOpenBoundaries(dict, dims_, dp_, support * h0_, phases_.names());
+    dict.markUsed("transferInterval");  // the solver's
+    for (std::size_t z = 0; z < set.size(); ++z)
+    {
+        const OpenBoundaryZone& zone = set.zones[z];
+        Region r;
+        r.name = set.names[z];
+        r.dict = set.dicts[z];
+        r.wall = true;
+        r.shape = std::make_shared<BufferZoneShape>(zone, dp_);
+        r.phase = zone.phase;
+        r.U = std::make_shared<VectorInitialValue>(*r.dict, "U", Vector());
+        r.p = std::make_shared<ScalarInitialValue>(*r.dict, "p",
+                                                   zone.type == OpenBoundaryType::outlet ? zone.pressure : 0.0);
+        if (r.dict->found("rho"))
+        {
+            r.rho = std::make_shared<ScalarInitialValue>(*r.dict, "rho", 0.0);
+        }
+        r.kind = static_cast<int>(zone.type == OpenBoundaryType::inlet ? ParticleKind::inlet : ParticleKind::outlet);
+        regions_.push_back(std::move(r));
     }
 }
 

@@ -26,7 +26,11 @@ class ParticleGenerator
 {
 public:
     // Reads and checks everything; errors name file, line and keyword.
-    ParticleGenerator(const Dictionary& dict, const PhaseProperties& phases);
+    // openBoundaries: constant/openBoundaries when the case has one (its
+    // buffers are filled as regions of kind inlet or outlet); it must
+    // outlive the generator.
+    ParticleGenerator(const Dictionary& dict, const PhaseProperties& phases,
+                      const Dictionary* openBoundaries = nullptr);
 
     // Lays out the particles; overlapping or empty regions are errors.
     ParticleFields generate();
@@ -59,6 +63,7 @@ private:
     };
 
     void readDomain(const Dictionary& dict);
+    void readOpenBoundaries(const Dictionary& dict);
     Region readRegion(const Dictionary& dict, const std::string& name, bool wall) const;
     void readPhase(const Dictionary& dict, Region& r) const;
     ShapePtr wallLayers(const Dictionary& dict) const;

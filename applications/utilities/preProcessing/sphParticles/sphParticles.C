@@ -4,6 +4,7 @@
 // Everything is read and checked before anything is written, and the writes
 // are atomic, so bad input never touches existing results.
 #include "generation/ParticleGenerator.H"
+#include "OpenBoundaries.H"
 #include "PhaseProperties.H"
 #include "TimeDirectory.H"
 #include "argList.H"
@@ -49,12 +50,24 @@ int main(int argc, char** argv)
         const PhaseProperties phases = PhaseProperties::read(args.caseDir());
         const FieldFormat format = formatFromControlDict(args);
 
-        ParticleGenerator generator(dict, phases);
+        // The open boundaries' buffers, when the case has any.
+        const std::string openPath = openBoundariesPath(args.caseDir());
+        Dictionary openBoundaries;
+        if (isFile(openPath))
+        {
+            std::cout << "Reading " << openPath << '\n';
+            openBoundaries = Dictionary::read(openPath);
+        }
+        ParticleGenerator generator(dict, phases, isFile(openPath) ? &openBoundaries : nullptr);
         const ParticleFields fields = generator.generate();
         std::cout << '\n';
         generator.printSummary(std::cout, fields);
         reportUnusedKeys(std::cout, dict);
         reportUnusedKeys(std::cout, phases.dict());
+        if (isFile(openPath))
+        {
+            reportUnusedKeys(std::cout, openBoundaries);
+        }
 
         if (args.dryRun())
         {

@@ -6,6 +6,7 @@
 // loops are instantiated from (FeaturesAt in InteractionFeatures.H).
 #include "InteractionFeatures.H"
 #include "NeighbourGrid.H"
+#include "OpenBoundaryZone.H"
 #include "ParticleRates.H"
 
 #include <memory>
@@ -28,6 +29,10 @@ public:
     virtual void pilotDensity(const NeighbourGrid& grid, const RateInputs& in, double h0, double* rhoHat) const = 0;
     virtual void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax, Vector* gradC,
                                   double* divR, Vector* normal) const = 0;
+    // Open boundaries: rho and u of the buffer particles (zoneOf[i] >= 0).
+    virtual void bufferState(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
+                             const OpenBoundaryZone* zones, const int* zoneOf, const Vector& g, double hMax,
+                             const Vector* uInlet, double t, double* rho, Vector* u) const = 0;
 };
 
 // A FatalError when the combination is not compiled (it is the CPU list).

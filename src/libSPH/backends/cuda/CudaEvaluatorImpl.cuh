@@ -2,6 +2,7 @@
 // The kernels of one combination, and the list entries that make them.
 #include "CudaEvaluator.cuh"
 #include "DeviceArray.cuh"
+#include "OpenBoundaryState.H"
 #include "ParticleInteractions.H"
 
 namespace sph
@@ -63,6 +64,20 @@ __global__ void shiftingGradientKernel(int n, NeighbourGrid grid, const PackedPa
     }
 }
 
+template<class K>
+__global__ void bufferStateKernel(int n, NeighbourGrid grid, const PackedParticle* P, PhaseTable phases,
+                                  const OpenBoundaryZone* zones, const int* zoneOf, Vector g, double hMax,
+                                  const Vector* uInlet, double t, double* rho, Vector* u)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n && zoneOf[i] >= 0)
+    {
+        const BufferState s = bufferStateOf<K>(i, zones[zoneOf[i]], grid, P, phases, g, hMax, uInlet[i], t);
+        rho[i] = s.rho;
+        u[i] = s.u;
+    }
+}
+
 template<class F>
 class CudaEvaluatorImpl final : public CudaEvaluator
 {
@@ -107,6 +122,15 @@ public:
         shiftingGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), hMax,
                                                                                            gradC, divR, normal);
         cudaCheck(cudaGetLastError(), "shifting gradient kernel");
+    }
+
+    void bufferState(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
+                     const OpenBoundaryZone* zones, const int* zoneOf, const Vector& g, double hMax,
+                     const Vector* uInlet, double t, double* rho, Vector* u) const override
+    {
+        bufferStateKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(
+            in.n, grid, pack(in), phases, zones, zoneOf, g, hMax, uInlet, t, rho, u);
+        cudaCheck(cudaGetLastError(), "open boundary state kernel");
     }
 
 private:

@@ -7,6 +7,8 @@
 #include "CudaEvaluator.cuh"
 #include "CudaSystem.H"
 #include "DeviceArray.cuh"
+#include "OpenBoundaries.H"
+#include "OpenBoundaryState.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
 #include "TaitEquationOfState.H"
@@ -124,13 +126,24 @@ struct ConstState
     const double* rho;
 };
 
+__global__ void bufferZoneKernel(int n, const Vector* x, const int* kind, const OpenBoundaryZone* zones, int nZones,
+                                 double tolerance, int* zoneOf)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        const bool buffer = kind[i] == static_cast<int>(ParticleKind::inlet) || kind[i] == static_cast<int>(ParticleKind::outlet);
+        zoneOf[i] = buffer ? bufferZoneOf(x[i], zones, nZones, tolerance) : -1;
+    }
+}
+
 __global__ void predictorKernel(int n, bool dynamicWalls, double dt, ConstState s, const int* kind, const Vector* ace,
                                 const double* arho, PeriodicBox box, State out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
     {
-        const ParticleUpdate r = symplecticPredictor(isFluidKind(kind[i]), dynamicWalls, dt, s.x[i], s.u[i], s.rho[i],
+        const ParticleUpdate r = symplecticPredictor(kind[i], dynamicWalls, dt, s.x[i], s.u[i], s.rho[i],
                                                      ace[i], arho[i], box);
         out.x[i] = r.x;
         out.u[i] = r.u;
@@ -146,7 +159,7 @@ __global__ void correctorKernel(int n, bool dynamicWalls, double dt, ConstState 
     if (i < n)
     {
         const bool fluid = isFluidKind(kind[i]);
-        const ParticleUpdate r = symplecticCorrector(fluid, dynamicWalls, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
+        const ParticleUpdate r = symplecticCorrector(kind[i], dynamicWalls, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
                                                      s.rho[i], rhoHalf[i], ace[i], arho[i],
                                                      particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
         out.x[i] = r.x;
@@ -164,7 +177,7 @@ __global__ void verletKernel(int n, bool dynamicWalls, bool euler, double dt, Co
     if (i < n)
     {
         const bool fluid = isFluidKind(kind[i]);
-        const ParticleUpdate r = verletUpdate(fluid, dynamicWalls, euler, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
+        const ParticleUpdate r = verletUpdate(kind[i], dynamicWalls, euler, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
                                               s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i],
                                               particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
         out.x[i] = r.x;
@@ -373,15 +386,27 @@ public:
     CudaSystem(ParticleFields fields, const SolverSettings& settings);
     ~CudaSystem() override;
 
-    StepReport step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust) override;
+    StepReport step(long index, double t, const TimeStepLimits& limits,
+                    const std::function<double(double)>& adjust) override;
     const ParticleFields& fields() const override;
     ParticleFields fieldsForWrite() const override;
     const RateEvaluator& evaluator() const override { return *hostEvaluator_; }
     std::size_t size() const override { return n_; }
     std::string backendName() const override { return backendName_; }
     std::string timingReport() const override;
+    const OpenBoundaryCounts* openBoundaryCounts() const override
+    {
+        return open_.empty() ? nullptr : &open_.totals();
+    }
 
 private:
+    // The particles into GPU memory (at the start, and after particles were
+    // created and removed at the open boundaries).
+    void upload(ParticleFields fields);
+    // Open boundaries: the transfer at the planes, on the host copy.
+    void transferOpenBoundaries();
+    // Open boundaries: the buffer particles' rho and u from the fluid.
+    void updateBuffers(double t);
     double searchRadius() const { return searchRadiusFor(settings_, hostEvaluator_->support(), hMax_); }
     void buildCells(const Vector* x, double radius, bool reorder);
     void reorder(const int* order);
@@ -420,6 +445,11 @@ private:
     DeviceArray<int> phase_, kind_, order_;
     DeviceArray<Vector> uPrev_;
     DeviceArray<double> rhoPrev_;
+    // open boundaries
+    OpenBoundaryTransfer open_;
+    DeviceArray<OpenBoundaryZone> zones_;
+    DeviceArray<int> zoneOf_;
+    DeviceArray<Vector> uInlet_;
     // neighbour search
     DeviceArray<unsigned> keys_, keysSorted_;
     DeviceArray<int> index_, sorted_, cellStart_;
@@ -440,16 +470,12 @@ private:
 CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
     : settings_(settings),
       hostEvaluator_(makeRateEvaluator(settings.features)),
-      evaluator_(makeCudaEvaluator(settings.features))
+      evaluator_(makeCudaEvaluator(settings.features)),
+      open_(settings.openBoundaries, settings.dp)
 {
+    open_.prepare(fields);
     bounds_ = prepareParticles(fields, settings_);
     hMax_ = bounds_.hMax;
-    n_ = fields.size();
-    if (n_ > static_cast<std::size_t>(INT32_MAX / 2))
-    {
-        throw FatalError("The CUDA backend indexes particles with int: " + std::to_string(n_) + " is too many");
-    }
-    ni_ = static_cast<int>(n_);
 
     cudaDeviceProp prop;
     int device = 0;
@@ -460,6 +486,22 @@ CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
          << prop.totalGlobalMem / (1024 * 1024) << " MiB), kernels compiled for " << evaluator_->key().name();
     backendName_ = name.str();
 
+    if (!open_.empty())
+    {
+        zones_.upload(settings_.openBoundaries.data(), settings_.openBoundaries.size());
+    }
+    upload(std::move(fields));
+    timer_ = std::make_unique<PhaseTimer>();
+}
+
+void CudaSystem::upload(ParticleFields fields)
+{
+    n_ = fields.size();
+    if (n_ > static_cast<std::size_t>(INT32_MAX / 2))
+    {
+        throw FatalError("The CUDA backend indexes particles with int: " + std::to_string(n_) + " is too many");
+    }
+    ni_ = static_cast<int>(n_);
     x_.upload(fields.position.data(), n_);
     u_.upload(fields.U.data(), n_);
     rho_.upload(fields.rho.data(), n_);
@@ -480,6 +522,11 @@ CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
         fields.extraVectors.erase(verletPreviousVelocityName());
         fields.extraScalars.erase(verletPreviousDensityName());
     }
+    if (!open_.empty())
+    {
+        uInlet_.upload(fields.extraVectors.at(inletVelocityName()).data(), n_);
+        fields.extraVectors.erase(inletVelocityName());
+    }
     pressureAtStart_ = fields.p;
     extraScalars_ = fields.extraScalars;
     extraVectors_ = fields.extraVectors;
@@ -497,7 +544,30 @@ CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
     sorted_.resize(n_);
     gatherInt_.resize(n_);
     host_ = std::move(fields);
-    timer_ = std::make_unique<PhaseTimer>();
+    hostCurrent_ = false;
+    cellsMatchPositions_ = false;
+}
+
+void CudaSystem::transferOpenBoundaries()
+{
+    ParticleFields f = fields();
+    open_.transfer(f);
+    upload(std::move(f));
+}
+
+void CudaSystem::updateBuffers(double t)
+{
+    zoneOf_.resize(n_);
+    bufferZoneKernel<<<blocks(n_), block>>>(ni_, x_.data(), kind_.data(), zones_.data(),
+                                            static_cast<int>(settings_.openBoundaries.size()), 0.5 * settings_.dp,
+                                            zoneOf_.data());
+    cudaCheck(cudaGetLastError(), "open boundary zone kernel");
+    equationOfStateKernel<<<blocks(n_), block>>>(ni_, rho_.data(), phase_.data(), u_.data(), settings_.phases,
+                                                 p_.data(), c_.data(), uViscous_.data());
+    cudaCheck(cudaGetLastError(), "equation of state kernel");
+    evaluator_->bufferState(grid_, inputs(x_.data(), u_.data(), rho_.data()), settings_.phases, zones_.data(),
+                            zoneOf_.data(), settings_.g + settings_.bodyForce, hMax_, uInlet_.data(), t,
+                            rho_.data(), u_.data());
 }
 
 CudaSystem::~CudaSystem() = default;
@@ -555,7 +625,7 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
 
 void CudaSystem::reorder(const int* order)
 {
-    for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_})
+    for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_, &uInlet_})
     {
         if (a->size() == n_)
         {
@@ -711,12 +781,22 @@ void CudaSystem::check(const Vector* x, const Vector* u, const double* rho)
     throw FatalError(badParticleMessage(fields(), settings_, s, xs, us, rhos, bounds_));
 }
 
-StepReport CudaSystem::step(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust)
+StepReport CudaSystem::step(long index, double t, const TimeStepLimits& limits,
+                            const std::function<double(double)>& adjust)
 {
+    if (!open_.empty() && index % settings_.openBoundaryTransferInterval == 0)
+    {
+        transferOpenBoundaries();
+    }
     hostCurrent_ = false;
     buildCells(x_.data(), searchRadius(), true);
     cellsMatchPositions_ = true;
     timer_->mark(PhaseTimer::neighbours);
+    if (!open_.empty())
+    {
+        updateBuffers(t);
+        timer_->mark(PhaseTimer::interactions);
+    }
     if (settings_.variableSmoothingLength)
     {
         updateSmoothingLength();
@@ -805,6 +885,12 @@ const ParticleFields& CudaSystem::fields() const
     {
         std::vector<Vector>& v = host_.extraVectors[name];
         for (std::size_t k = 0; k < n_; ++k) v[k] = values[static_cast<std::size_t>(order[k])];
+    }
+    if (!open_.empty())
+    {
+        std::vector<Vector>& v = host_.extraVectors[inletVelocityName()];
+        v.resize(n_);
+        uInlet_.download(v.data());
     }
     if (settings_.timeScheme == TimeScheme::verlet)
     {
