@@ -3,7 +3,7 @@
 # the tutorial's own bound (the instability tutorials: both models reach the
 # end time and the instability grows).
 foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase multiphase/rayleighTaylor multiphase/kelvinHelmholtz
-             openBoundaries/poiseuilleInletOutlet)
+             openBoundaries/poiseuilleInletOutlet openBoundaries/oilWaterPipe)
     string(REPLACE "/" "_" name ${case})
     add_test(NAME tutorial_${name}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${PROJECT_SOURCE_DIR}/tutorials/${case}

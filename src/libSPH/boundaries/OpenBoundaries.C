@@ -115,8 +115,27 @@ OpenBoundaryZone readZone(const Dictionary& d, const std::string& name, int dims
     z.phase = static_cast<int>(it - phaseNames.begin());
     if (z.type == OpenBoundaryType::outlet)
     {
-        z.pressure = d.getOrDefault<double>("pressure", 0.0);
+        // pressure <value> | extrapolated
+        const Entry* e = d.findEntry("pressure");
+        if (e && e->tokens().size() == 1 && e->tokens()[0].isWord())
+        {
+            if (d.get<std::string>("pressure") != "extrapolated")
+            {
+                d.fatal("pressure", "The pressure of outlet '" + name + "' is a number or 'extrapolated', not '"
+                                        + d.get<std::string>("pressure") + "'");
+            }
+            z.extrapolatePressure = true;
+        }
+        else
+        {
+            z.pressure = d.getOrDefault<double>("pressure", 0.0);
+        }
         z.hydrostatic = d.getOrDefault<bool>("hydrostatic", false);
+        if (z.extrapolatePressure && d.found("hydrostatic"))
+        {
+            d.fatal("hydrostatic", "Outlet '" + name + "' extrapolates its pressure: hydrostatic applies to a "
+                                   "prescribed pressure only");
+        }
     }
     else
     {

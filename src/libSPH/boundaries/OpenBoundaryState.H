@@ -1,8 +1,8 @@
 #pragma once
 // The state of a buffer particle of an open boundary, written once for both
 // backends. Inlets prescribe the velocity and take the pressure from the
-// fluid; outlets prescribe the pressure and take the velocity from the
-// fluid. "From the fluid" is a zero-gradient extrapolation along the
+// fluid; outlets take the velocity from the fluid and prescribe the
+// pressure or take it from the fluid too. "From the fluid" is a zero-gradient extrapolation along the
 // normal: the Shepard mean over the fluid around the point that mirrors
 // the buffer particle across the boundary plane (as DualSPHysics' inlet and
 // outlet buffers do, Tafuni et al. 2018), with the hydrostatic pressure
@@ -63,9 +63,17 @@ SPH_HD BufferState bufferStateOf(int i, const OpenBoundaryZone& z, const Neighbo
     s.rho = self.rho;
     s.u = self.u;
     double p = self.p;
-    if (z.type == OpenBoundaryType::inlet)
+    const bool inlet = z.type == OpenBoundaryType::inlet;
+    if (inlet)
     {
         s.u = z.ramp(t) * uInlet;
+    }
+    else if (sumW > 0)
+    {
+        s.u = sumU / sumW;
+    }
+    if (inlet || z.extrapolatePressure)
+    {
         if (sumW > 0)
         {
             p = sumP / sumW + ph.rho0 * dot(g, self.x - xm);
@@ -73,10 +81,6 @@ SPH_HD BufferState bufferStateOf(int i, const OpenBoundaryZone& z, const Neighbo
     }
     else
     {
-        if (sumW > 0)
-        {
-            s.u = sumU / sumW;
-        }
         p = z.pressure + (z.hydrostatic ? ph.rho0 * dot(g, self.x - z.origin) : 0.0);
     }
     p = p > -0.99 * ph.B ? p : -0.99 * ph.B;

@@ -26,9 +26,11 @@ struct OpenBoundaryZone
     int dimensions = 2;
     int phase = 0;          // the phase of the particles the buffer creates
     // Outlet: the prescribed pressure at the origin, plus rho0 g.(x - origin)
-    // of each particle's phase when hydrostatic.
+    // of each particle's phase when hydrostatic; or, with
+    // extrapolatePressure, the fluid's pressure as at an inlet.
     double pressure = 0;
     bool hydrostatic = false;
+    bool extrapolatePressure = false;
     // Inlet: the prescribed velocity ramps up linearly over rampTime (0: none).
     double rampTime = 0;
 

@@ -328,7 +328,14 @@ void SolverSettings::print(std::ostream& os) const
         }
         else
         {
-            os << ", pressure " << b.pressure << (b.hydrostatic ? " + hydrostatic" : "") << ", velocity extrapolated";
+            if (b.extrapolatePressure)
+            {
+                os << ", pressure and velocity extrapolated";
+            }
+            else
+            {
+                os << ", pressure " << b.pressure << (b.hydrostatic ? " + hydrostatic" : "") << ", velocity extrapolated";
+            }
         }
         os << '\n';
     }

@@ -1,0 +1,193 @@
+#!/usr/bin/python3
+"""Measures of the oil-water pipe runs (tutorials/openBoundaries/oilWaterPipe).
+
+For each run directory (the last time written, its log and the open-boundary
+monitor), writes one row of validation.csv:
+- the mass flows through the two inlets and the outlet, averaged over the
+  last half of the run, beside the inflow eq. 29 gives (0.8 rho v_i D: the
+  mean of 1 - (r/R)^4 across the section is 4/5);
+- the water holdup (area fraction of water) along the pipe in bins of D,
+  its mean over the downstream half, and the equivalent interface height
+  (holdup times D) at the three stations of the set-up;
+- the pressure drop per metre along the centre line (least squares over the
+  middle 80 % of the pipe, from the `pressure` set);
+- the pattern measures: the interface roughness (standard deviation of the
+  binned interface height over the downstream half, in D) and the share of
+  dispersed particles (all neighbours within 2 dp of the other phase), and
+  a pattern name from them (thresholds in PATTERN; a first criterion, not
+  calibrated against the experiments);
+- the particle count over the run.
+
+Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
+--test: exit 1 when a run did not end, lost or gained more than 15 % of its
+particles, or an inlet's mean flow is off eq. 29's by more than 10 %.
+Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe) and
+holdup.png (the holdup along the pipe, all runs).
+"""
+
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+# sphFields (the field readers of the multiphase analyses): beside this
+# tutorial family in the source tree, or under $SPH_PROJECT_DIR in a copy.
+for _d in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "multiphase", "analysis"),
+           os.path.join(os.environ.get("SPH_PROJECT_DIR", ""), "tutorials", "multiphase", "analysis")):
+    if os.path.isfile(os.path.join(_d, "sphFields.py")):
+        sys.path.insert(0, _d)
+        break
+import sphFields  # noqa: E402
+
+# (dispersed share, roughness/D) thresholds of the pattern names
+PATTERN = {"dispersed": 0.05, "wavy": 0.05}
+
+
+def parameters(run):
+    """D, L, dp, the inlet speeds and densities of a run, from its dictionaries."""
+    ob = open(os.path.join(run, "constant", "openBoundaries")).read()
+    speeds = [float(v) for v in re.findall(r'U\s+\("([0-9.eE+-]+)\*\(1', ob)]
+    dom = sphFields.entry(os.path.join(run, "constant", "domain"), "dp")
+    pp = open(os.path.join(run, "constant", "phaseProperties")).read()
+    rho = [float(v) for v in re.findall(r"rho0\s+\[[^\]]*\]\s+([0-9.eE+-]+)", pp)]
+    width = float(re.search(r"width\s+([0-9.eE+-]+)", ob).group(1))
+    outlet = re.search(r"outlet\s*\{[^}]*origin\s+\(([^ ]+)", ob)
+    return {"D": width, "L": float(outlet.group(1)), "dp": float(dom), "vWater": speeds[0], "vOil": speeds[1],
+            "rhoWater": rho[0], "rhoOil": rho[1]}
+
+
+def massFlows(run):
+    files = sorted(glob.glob(os.path.join(run, "postProcessing", "openBoundaries", "*", "massFlow.dat")),
+                   key=lambda f: float(f.split(os.sep)[-2]))
+    if not files:
+        return None
+    m = np.vstack([np.loadtxt(f, ndmin=2) for f in files])
+    return m
+
+
+def holdupAlong(x, phase, vol, D, L, nBins):
+    edges = np.linspace(0, L, nBins + 1)
+    inPipe = (x[:, 1] >= 0) & (x[:, 1] <= D) & (x[:, 0] >= 0) & (x[:, 0] <= L)
+    h = np.full(nBins, np.nan)
+    b = np.clip(np.digitize(x[:, 0], edges) - 1, 0, nBins - 1)
+    for k in range(nBins):
+        m = inPipe & (b == k)
+        if vol[m].sum() > 0:
+            h[k] = vol[m & (phase == 0)].sum() / vol[m].sum()
+    return 0.5 * (edges[1:] + edges[:-1]), h
+
+
+def dispersedShare(x, phase, dp):
+    from scipy.spatial import cKDTree
+    tree = cKDTree(x[:, :2])
+    out = 0
+    for i, js in enumerate(tree.query_ball_point(x[:, :2], 2 * dp)):
+        others = [j for j in js if j != i]
+        if len(others) >= 3 and all(phase[j] != phase[i] for j in others):
+            out += 1
+    return out / max(1, len(x))
+
+
+def analyse(case, run, plot):
+    par = parameters(run)
+    D, L, dp = par["D"], par["L"], par["dp"]
+    log = sphFields.solverLog(run)
+    times = sphFields.timeDirs(run)
+    tEnd, last = times[-1]
+    x, phase, vol = sphFields.fluidState(run, last)
+    row = {"run": os.path.basename(os.path.normpath(run)), "dp": dp, "L": L, "vOil": par["vOil"],
+           "vWater": par["vWater"], "endTime": tEnd, "ended": log.get("ended", False), "steps": log.get("steps", 0),
+           "wallTime": log.get("wallTime", 0)}
+    m = massFlows(run)
+    failures = []
+    if m is not None and len(m) > 2:
+        t = m[:, 0]
+        k = np.argmax(t >= 0.5 * t[-1])
+        span = t[-1] - t[k]
+        for col, name in ((1, "waterIn"), (3, "oilIn"), (5, "outflow")):
+            row[name] = round(float((m[-1, col] - m[k, col]) / span), 6) if span > 0 else float("nan")
+        row["waterInEq29"] = round(0.8 * par["rhoWater"] * par["vWater"] * D, 6)
+        row["oilInEq29"] = round(0.8 * par["rhoOil"] * par["vOil"] * D, 6)
+        row["particlesMin"], row["particlesMax"] = int(m[:, -1].min()), int(m[:, -1].max())
+        row["particlesStart"] = int(m[0, -1])
+        for name in ("waterIn", "oilIn"):
+            err = abs(row[name] - row[name + "Eq29"]) / row[name + "Eq29"]
+            row[name + "Error"] = round(err, 4)
+            if err > 0.10:
+                failures.append("%s: %s %.4g differs from eq. 29's %.4g by %.0f %%"
+                                % (row["run"], name, row[name], row[name + "Eq29"], 100 * err))
+        if abs(row["particlesMax"] - row["particlesStart"]) > 0.15 * row["particlesStart"] or \
+           abs(row["particlesMin"] - row["particlesStart"]) > 0.15 * row["particlesStart"]:
+            failures.append("%s: the particle count left 15 %% of its start (%d-%d of %d)"
+                            % (row["run"], row["particlesMin"], row["particlesMax"], row["particlesStart"]))
+    if not row["ended"]:
+        failures.append("%s: did not reach its end time" % row["run"])
+    xc, h = holdupAlong(x, phase, vol, D, L, max(4, int(round(L / D))))
+    down = xc > 0.5 * L
+    row["holdupDownstream"] = round(float(np.nanmean(h[down])), 4)
+    for xs in ([0.5, 1.0, 1.5] if L >= 1.6 else [0.25 * L, 0.5 * L, 0.75 * L]):
+        row["interfaceHeight_x%g" % round(xs * 1000)] = round(float(np.interp(xs, xc, h) * D), 6)
+    row["roughness"] = round(float(np.nanstd(h[down])), 4)
+    row["dispersedShare"] = round(dispersedShare(x, phase, dp), 4)
+    row["pattern"] = ("dispersed" if row["dispersedShare"] > PATTERN["dispersed"]
+                      else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
+    pdir = os.path.join(run, "postProcessing", "pressure")
+    if os.path.isdir(pdir):
+        tp = max(os.listdir(pdir), key=float)
+        d = np.loadtxt(os.path.join(pdir, tp, "centreline_p.xy"))
+        mid = (d[:, 0] > 0.1 * L) & (d[:, 0] < 0.9 * L)
+        row["dpdx"] = round(float(np.polyfit(d[mid, 0], d[mid, 1], 1)[0]), 3)
+    if plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(12, 2.2))
+        ax.scatter(x[:, 0], x[:, 1], s=0.3, c=np.where(phase == 1, "#d95f02", "#1f78b4"), linewidths=0)
+        ax.set_aspect("auto")
+        ax.set_xlim(0, L)
+        ax.set_ylim(0, D)
+        ax.set_title("%s, t = %s s (orange: oil, blue: water)" % (row["run"], last), fontsize=9)
+        fig.tight_layout()
+        sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % row["run"]))
+        plt.close(fig)
+    return row, (xc, h), failures
+
+
+def main(argv):
+    args = list(argv[1:])
+    plot = "--no-plot" not in args
+    test = "--test" in args
+    args = [a for a in args if a not in ("--no-plot", "--test")]
+    if len(args) < 2:
+        print(__doc__)
+        return 1
+    case, runs = args[0], args[1:]
+    rows, series, failures = [], {}, []
+    for run in runs:
+        row, s, f = analyse(case, run, plot)
+        rows.append(row)
+        series[row["run"]] = s
+        failures += f
+    sphFields.writeValidation(case, rows)
+    if plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for name, (xc, h) in series.items():
+            ax.plot(xc, h, label=name)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("water holdup")
+        ax.set_ylim(0, 1)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        sphFields.savePng(fig, os.path.join(case, "holdup.png"))
+    for f in failures:
+        print("FAILED: " + f)
+    return 1 if (failures and test) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
