@@ -67,4 +67,24 @@ void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, c
     }
 }
 
+// Surface tension: ace[i] += its acceleration for every fluid particle;
+// normal: scratch for the colour gradients (in.n long).
+template<class K>
+void surfaceTensionPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
+                        double sigma, int dim, Vector* normal, Vector* ace)
+{
+    const PackedParticle* P = packParticles(x, in);
+    const NeighbourGrid grid = cells.view();
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < in.n; ++i)
+    {
+        normal[i] = colourGradientOf<K>(i, grid, P, hMax);
+    }
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < in.n; ++i)
+    {
+        ace[i] += surfaceTensionOf<K>(i, grid, P, normal, sigma, hMax, dim);
+    }
+}
+
 } // namespace sph

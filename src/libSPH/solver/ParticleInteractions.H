@@ -16,6 +16,7 @@
 #include "ParticleRates.H"
 #include "ParticleShifting.H"
 #include "PressureTerm.H"
+#include "SurfaceTension.H"
 #include "TaitEquationOfState.H"
 #include "VariableSmoothingLength.H"
 
@@ -236,6 +237,57 @@ SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, con
         }
     });
     return s;
+}
+
+// Surface tension, first pass: the colour gradient n_i (SurfaceTension.H)
+// of fluid particle i; zero for the others. Walls carry no colour.
+template<class K>
+SPH_HD Vector colourGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax)
+{
+    const PackedParticle self = P[i];
+    Vector n;
+    if (!isFluidKind(self.kind))
+    {
+        return n;
+    }
+    const double ci = colourOf(self.phase);
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle& pj = P[j];
+        const double hij = 0.5 * (self.h + pj.h);
+        const double r = std::sqrt(r2);
+        if (isBoundaryKind(pj.kind) || r >= K::support * hij)
+        {
+            return;
+        }
+        n += colourGradientTerm(pj.m / pj.rho, colourOf(pj.phase) - ci, K::gradFactor(r, hij) * rij);
+    });
+    return n;
+}
+
+// Second pass: the surface-tension acceleration of fluid particle i from
+// the colour gradients n of all particles; zero where i has no reliable normal.
+template<class K>
+SPH_HD Vector surfaceTensionOf(int i, const NeighbourGrid& grid, const PackedParticle* P, const Vector* n,
+                               double sigma, double hMax, int dim)
+{
+    const PackedParticle self = P[i];
+    if (!isFluidKind(self.kind) || !reliableNormal(n[i], self.h))
+    {
+        return Vector();
+    }
+    const Vector nHat = n[i] / mag(n[i]);
+    Moments moments;
+    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle& pj = P[j];
+        const double hij = 0.5 * (self.h + pj.h);
+        const double r = std::sqrt(r2);
+        if (isBoundaryKind(pj.kind) || r >= K::support * hij || !reliableNormal(n[j], pj.h))
+        {
+            return;
+        }
+        moments.add(pj.m / pj.rho, n[j] / mag(n[j]) - nHat, -rij, K::gradFactor(r, hij) * rij);
+    });
+    return surfaceTensionAcceleration(sigma, curvatureFromMoments(moments, dim), n[i], self.rho);
 }
 
 } // namespace sph

@@ -79,10 +79,13 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
     {
         throw FatalError("The variable smoothing length needs h0 > 0 (constant/domain), got " + formatScalar(settings.h0));
     }
+    double rhoMin = 1e300;
     for (int i = 0; i < settings.phases.n; ++i)
     {
         bounds.nuMax = std::max(bounds.nuMax, settings.phases[i].mu / settings.phases[i].rho0);
+        rhoMin = std::min(rhoMin, settings.phases[i].rho0);
     }
+    bounds.capillary = settings.surfaceTension ? settings.surfaceTensionSigma / rhoMin : 0;
     // Particles may travel half the initial extent beyond it before a run is
     // stopped as broken (periodic directions wrap instead).
     Vector lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
@@ -146,8 +149,8 @@ double searchRadiusFor(const SolverSettings& settings, double support, double hM
     return settings.variableSmoothingLength ? 1.05 * support * std::max(hMax, settings.h0) : support * hMax;
 }
 
-double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin, double nuMax,
-                         std::string& limitedBy)
+double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,
+                         const SystemBounds& bounds, std::string& limitedBy)
 {
     if (!limits.adjust)
     {
@@ -163,13 +166,23 @@ double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dt
         dt = limits.maxCo * dtForce;
         limitedBy = "force";
     }
-    if (nuMax > 0)
+    if (bounds.nuMax > 0)
     {
-        const double dtViscous = 0.125 * hMin * hMin / nuMax;
+        const double dtViscous = 0.125 * hMin * hMin / bounds.nuMax;
         if (dtViscous < dt)
         {
             dt = dtViscous;
             limitedBy = "viscous";
+        }
+    }
+    if (bounds.capillary > 0)
+    {
+        // Brackbill et al. 1992: capillary waves resolved, dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)).
+        const double dtCapillary = 0.25 * std::sqrt(hMin * hMin * hMin / (2 * M_PI * bounds.capillary));
+        if (dtCapillary < dt)
+        {
+            dt = dtCapillary;
+            limitedBy = "capillary";
         }
     }
     if (limits.maxDeltaT < dt)

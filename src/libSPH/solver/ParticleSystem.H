@@ -76,6 +76,7 @@ struct SystemBounds
 {
     double hMax = 0;
     double nuMax = 0;                 // largest kinematic viscosity (viscous step limit)
+    double capillary = 0;             // sigma / smallest rho0 (surface tension's step limit)
     Vector allowedMin, allowedMax;    // escape box in non-periodic directions
 };
 
@@ -88,9 +89,9 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax);
 
 // The step from the particles' smallest force and acoustic limits and the
-// global ones (viscous, maxCo, maxDeltaT), naming what limited it.
-double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin, double nuMax,
-                         std::string& limitedBy);
+// global ones (viscous, capillary, maxCo, maxDeltaT), naming what limited it.
+double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,
+                         const SystemBounds& bounds, std::string& limitedBy);
 
 // The step after shortening for a write time, and what limited it.
 StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust);

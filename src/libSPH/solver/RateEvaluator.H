@@ -45,6 +45,11 @@ public:
                              const Vector& g, double hMax, const Vector* uInlet, double t, double* rho,
                              Vector* u) const = 0;
 
+    // Surface tension: ace[i] += the continuum surface force's acceleration
+    // of each fluid particle; normal: scratch of in.n vectors.
+    virtual void surfaceTension(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
+                                double sigma, Vector* normal, Vector* ace) const = 0;
+
     // dv/dt (without body forces) and drho/dt of every particle.
     virtual void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                        const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const = 0;

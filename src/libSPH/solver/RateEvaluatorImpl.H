@@ -58,6 +58,12 @@ public:
         bufferStatePass<K>(cells, x, in, phases, zones, zoneOf, g, hMax, uInlet, t, rho, u);
     }
 
+    void surfaceTension(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
+                        double sigma, Vector* normal, Vector* ace) const override
+    {
+        surfaceTensionPass<K>(cells, x, in, hMax, sigma, F::dim, normal, ace);
+    }
+
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const override
     {

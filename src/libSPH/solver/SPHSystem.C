@@ -96,6 +96,12 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
     }
     RateOutputs out{ace_.data(), arho_.data(), sigma_.data()};
     evaluator_->rates(cells_, x, in, phases, k, out);
+    if (settings_.surfaceTension)
+    {
+        colourGradient_.resize(f_.size());
+        evaluator_->surfaceTension(cells_, x, in, hMax_, settings_.surfaceTensionSigma, colourGradient_.data(),
+                                   ace_.data());
+    }
 
     const Vector body = settings_.g + settings_.bodyForce;
 #pragma omp parallel for schedule(static)
@@ -112,7 +118,7 @@ double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) c
 {
     if (!limits.adjust)
     {
-        return combineStepLimits(limits, 0, 0, 0, 0, limitedBy);
+        return combineStepLimits(limits, 0, 0, 0, SystemBounds(), limitedBy);
     }
     double dtForce = std::numeric_limits<double>::max(), dtAcoustic = dtForce;
     const int n = static_cast<int>(f_.size());
@@ -129,7 +135,7 @@ double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) c
         dtAcoustic = std::min(dtAcoustic, l.acoustic);
     }
     const double hMin = *std::min_element(f_.h.begin(), f_.h.end());
-    return combineStepLimits(limits, dtForce, dtAcoustic, hMin, bounds_.nuMax, limitedBy);
+    return combineStepLimits(limits, dtForce, dtAcoustic, hMin, bounds_, limitedBy);
 }
 
 double SPHSystem::stableDeltaT(const TimeStepLimits& limits, std::string* limitedBy)

@@ -88,6 +88,7 @@ private:
     // multiphase model scratch
     std::vector<double> rhoHat_, divR_;
     std::vector<Vector> gradC_, interfaceNormal_;
+    std::vector<Vector> colourGradient_;  // surface tension
     // scratch for the schemes
     std::vector<Vector> xHalf_, uHalf_, xNew_, uNew_;
     std::vector<double> rhoHalf_, rhoNew_;

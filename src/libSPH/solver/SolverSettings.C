@@ -65,6 +65,15 @@ static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
             k.tangentialAtInterface = d->getChoiceOrDefault("interface", {"none", "tangential"}, "none") == "tangential";
         }
     }
+    if (const Dictionary* d = schemes.findDict("surfaceTension"))
+    {
+        s.surfaceTension = d->getChoiceOrDefault("type", {"none", "csf"}, "none") == "csf";
+        if (s.surfaceTension)
+        {
+            s.surfaceTensionSigma = d->getCheck<double>("sigma", [](const double& v) { return v >= 0; },
+                                                        "zero or positive (N/m)");
+        }
+    }
     if (const Dictionary* d = schemes.findDict("smoothingLength"))
     {
         s.variableSmoothingLength = d->getChoiceOrDefault("type", {"constant", "variable"}, "constant") == "variable";
@@ -231,6 +240,11 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
         c.alpha = p.alpha >= 0 ? p.alpha : s.artificialAlpha;
         s.phaseNames.push_back(p.name);
     }
+    if (s.surfaceTension && s.phases.n < 2)
+    {
+        schemes.subDict("surfaceTension").fatal("type", "Surface tension acts between phases: constant/phaseProperties "
+                                                        "defines only one");
+    }
     readOpenBoundaryZones(caseDir, s);
     return s;
 }
@@ -278,6 +292,16 @@ void SolverSettings::print(std::ostream& os) const
     else
     {
         os << "constant";
+    }
+    os << "\n    surfaceTension    ";
+    if (surfaceTension)
+    {
+        os << "csf (Morris 2000), sigma " << surfaceTensionSigma << " N/m between " << phaseNames.front()
+           << " and the other phases";
+    }
+    else
+    {
+        os << "none";
     }
     os << '\n'
        << "Domain: " << dimensions << "-D, dp " << dp << ", h0 " << h0 << ", periodic in";

@@ -34,6 +34,11 @@ struct SolverSettings
     bool variableSmoothingLength = false;
     SmoothingLengthCoefficients smoothingLengthCoeffs;
 
+    // Surface tension (continuum surface force, SurfaceTension.H): an option
+    // the paper does not have.
+    bool surfaceTension = false;
+    double surfaceTensionSigma = 0;  // N/m, between the first phase and the others
+
     Vector g;
     Vector bodyForce;
 

@@ -29,6 +29,9 @@ public:
     virtual void pilotDensity(const NeighbourGrid& grid, const RateInputs& in, double h0, double* rhoHat) const = 0;
     virtual void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax, Vector* gradC,
                                   double* divR, Vector* normal) const = 0;
+    // Surface tension: ace[i] += its acceleration; normal: scratch (in.n).
+    virtual void surfaceTension(const NeighbourGrid& grid, const RateInputs& in, double hMax, double sigma,
+                                Vector* normal, Vector* ace) const = 0;
     // Open boundaries: rho and u of the buffer particles (zoneOf[i] >= 0).
     virtual void bufferState(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
                              const OpenBoundaryZone* zones, const int* zoneOf, const Vector& g, double hMax,

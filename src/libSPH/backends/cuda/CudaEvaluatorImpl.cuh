@@ -78,6 +78,27 @@ __global__ void bufferStateKernel(int n, NeighbourGrid grid, const PackedParticl
     }
 }
 
+template<class K>
+__global__ void colourGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax, Vector* normal)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        normal[i] = colourGradientOf<K>(i, grid, P, hMax);
+    }
+}
+
+template<class K>
+__global__ void surfaceTensionKernel(int n, NeighbourGrid grid, const PackedParticle* P, const Vector* normal,
+                                     double sigma, double hMax, int dim, Vector* ace)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        ace[i] += surfaceTensionOf<K>(i, grid, P, normal, sigma, hMax, dim);
+    }
+}
+
 template<class F>
 class CudaEvaluatorImpl final : public CudaEvaluator
 {
@@ -122,6 +143,17 @@ public:
         shiftingGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), hMax,
                                                                                            gradC, divR, normal);
         cudaCheck(cudaGetLastError(), "shifting gradient kernel");
+    }
+
+    void surfaceTension(const NeighbourGrid& grid, const RateInputs& in, double hMax, double sigma, Vector* normal,
+                        Vector* ace) const override
+    {
+        const PackedParticle* P = pack(in);
+        colourGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, P, hMax, normal);
+        cudaCheck(cudaGetLastError(), "colour gradient kernel");
+        surfaceTensionKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, P, normal, sigma,
+                                                                                        hMax, F::dim, ace);
+        cudaCheck(cudaGetLastError(), "surface tension kernel");
     }
 
     void bufferState(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,

@@ -459,7 +459,7 @@ private:
     DeviceArray<int> gatherInt_;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
-    DeviceArray<Vector> uViscous_, ace_, gradC_, normal_;
+    DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_;
     DeviceArray<Vector> xHalf_, uHalf_, xNew_, uNew_;
     DeviceArray<double> rhoHalf_, rhoNew_;
 
@@ -688,6 +688,12 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
         evaluator_->wallState(grid_, in, phases, k, WallOutputs{p_.data(), rho, uViscous_.data()});
     }
     evaluator_->rates(grid_, in, phases, k, RateOutputs{ace_.data(), arho_.data(), sigma_.data()});
+    if (settings_.surfaceTension)
+    {
+        colourGradient_.resize(n_);
+        evaluator_->surfaceTension(grid_, in, hMax_, settings_.surfaceTensionSigma, colourGradient_.data(),
+                                   ace_.data());
+    }
     bodyForceKernel<<<blocks(n_), block>>>(ni_, kind_.data(), settings_.g + settings_.bodyForce, ace_.data());
     cudaCheck(cudaGetLastError(), "body force kernel");
     timer_->mark(PhaseTimer::interactions);
@@ -704,11 +710,11 @@ StepReport CudaSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::f
             thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(ni_),
             LimitsOf{kind_.data(), h_.data(), ace_.data(), c_.data(), sigma_.data()},
             Limits{DBL_MAX, DBL_MAX, DBL_MAX}, LimitsMin());
-        dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_.nuMax, limitedBy);
+        dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_, limitedBy);
     }
     else
     {
-        dt = combineStepLimits(limits, 0, 0, 0, 0, limitedBy);
+        dt = combineStepLimits(limits, 0, 0, 0, SystemBounds(), limitedBy);
     }
     return adjustedStep(dt, limitedBy, adjust);
 }
