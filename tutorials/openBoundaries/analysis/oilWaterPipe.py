@@ -10,13 +10,19 @@ monitor), writes one row of validation.csv:
   its mean over the downstream half, and the equivalent interface height
   (holdup times D) at the three stations of the set-up;
 - the pressure drop per metre along the centre line (least squares over the
-  middle 80 % of the pipe, from the `pressure` set);
+  middle 80 % of the pipe, from the `pressure` set, averaged over the
+  sampled times of the run's last half);
 - the pattern measures: the interface roughness (standard deviation of the
   binned interface height over the downstream half, in D) and the share of
   dispersed particles (all neighbours within 2 dp of the other phase), and
   a pattern name from them (thresholds in PATTERN; a first criterion, not
   calibrated against the experiments);
 - the particle count over the run.
+
+Runs of the interFoam twin (makeCase.py --solver interFoam) give the
+holdup, interface heights, roughness and pressure gradient from their
+alpha.water, cell centres and sets; comparison.csv puts each case's SPH
+run (<case>_laminar) beside its twin (<case>_interFoam).
 
 Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
 --test: exit 1 when a run did not end, lost or gained more than 15 % of its
@@ -90,14 +96,87 @@ def dispersedShare(x, phase, dp):
     return out / max(1, len(x))
 
 
+def meanGradient(run, L):
+    """dp/dx on the centre line (least squares over the middle 80 %),
+    averaged over the sampled times of the run's last half (both codes'
+    pressures ring acoustically or numerically from step to step)."""
+    pdir = os.path.join(run, "postProcessing", "pressure")
+    if not os.path.isdir(pdir):
+        return float("nan")
+    times = sorted(os.listdir(pdir), key=float)
+    tEnd = float(times[-1])
+    grads = []
+    for tp in times:
+        if float(tp) < 0.5 * tEnd:
+            continue
+        d = np.loadtxt(os.path.join(pdir, tp, "centreline_p.xy"))
+        mid = (d[:, 0] > 0.1 * L) & (d[:, 0] < 0.9 * L)
+        grads.append(np.polyfit(d[mid, 0], d[mid, 1], 1)[0])
+    return round(float(np.mean(grads)), 3) if grads else float("nan")
+
+
+def readOfField(path):
+    """The internalField of an ascii OpenFOAM volField (scalars or vectors)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
+    if not m:
+        u = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+        return None if not u else float(u.group(1))
+    body = m.group(3)
+    if m.group(1) == "vector":
+        return np.array([[float(v) for v in t] for t in re.findall(r"\(([^ ]+) ([^ ]+) ([^ )]+)\)", body)])
+    return np.array([float(v) for v in body.split()])
+
+
+def isInterFoam(run):
+    return "interFoam" in open(os.path.join(run, "system", "controlDict")).read()
+
+
+def analyseInterFoam(case, run, plot):
+    """The same measures for the interFoam twin: the holdup from alpha.water
+    on the cells (all of one size: the SPH lattice), the pressure gradient
+    from its centre-line set; no particle counts or inlet monitors."""
+    text = open(os.path.join(run, "constant", "transportProperties")).read()
+    times = sorted((float(d), d) for d in os.listdir(run) if re.match(r"^[0-9.eE+-]+$", d) and float(d) > 0
+                   and os.path.isfile(os.path.join(run, d, "alpha.water")))
+    tEnd, last = times[-1]
+    C = readOfField(os.path.join(run, last, "C"))
+    alpha = readOfField(os.path.join(run, last, "alpha.water"))
+    pts = open(os.path.join(run, "constant", "polyMesh", "points")).read()
+    xs = [float(v) for v in re.findall(r"\(([-0-9.eE+]+) [-0-9.eE+]+ [-0-9.eE+]+\)", pts)]
+    L = max(xs)
+    bm = open(os.path.join(run, "system", "controlDict")).read()
+    D = float(re.search(r"x\d+ \{ type uniform; axis y; start \([^)]*\); end \([^ ]+ ([^ ]+) ", bm).group(1))
+    row = {"run": os.path.basename(os.path.normpath(run)), "solver": "interFoam", "L": L, "endTime": tEnd,
+           "ended": "End" in open(os.path.join(run, "log.interFoam")).read().rstrip().splitlines()[-4:]
+           if os.path.isfile(os.path.join(run, "log.interFoam")) else False, "cells": len(alpha)}
+    inPipe = C[:, 1] < D
+    nBins = max(4, int(round(L / D)))
+    edges = np.linspace(0, L, nBins + 1)
+    b = np.clip(np.digitize(C[:, 0], edges) - 1, 0, nBins - 1)
+    h = np.array([alpha[inPipe & (b == k)].mean() for k in range(nBins)])
+    xc = 0.5 * (edges[1:] + edges[:-1])
+    down = xc > 0.5 * L
+    row["holdupDownstream"] = round(float(h[down].mean()), 4)
+    for x in ([0.5, 1.0, 1.5] if L >= 1.6 else [0.25 * L, 0.5 * L, 0.75 * L]):
+        row["interfaceHeight_x%g" % round(x * 1000)] = round(float(np.interp(x, xc, h) * D), 6)
+    row["roughness"] = round(float(np.std(h[down])), 4)
+    row["smearedShare"] = round(float(((alpha > 0.1) & (alpha < 0.9) & inPipe).sum() / inPipe.sum()), 4)
+    row["dpdx"] = meanGradient(run, L)
+    failures = [] if row["ended"] else ["%s: interFoam did not reach its end time" % row["run"]]
+    return row, (xc, h), failures
+
+
 def analyse(case, run, plot):
+    if isInterFoam(run):
+        return analyseInterFoam(case, run, plot)
     par = parameters(run)
     D, L, dp = par["D"], par["L"], par["dp"]
     log = sphFields.solverLog(run)
     times = sphFields.timeDirs(run)
     tEnd, last = times[-1]
     x, phase, vol = sphFields.fluidState(run, last)
-    row = {"run": os.path.basename(os.path.normpath(run)), "dp": dp, "L": L, "vOil": par["vOil"],
+    row = {"run": os.path.basename(os.path.normpath(run)), "solver": "sphFoam", "dp": dp, "L": L, "vOil": par["vOil"],
            "vWater": par["vWater"], "endTime": tEnd, "ended": log.get("ended", False), "steps": log.get("steps", 0),
            "wallTime": log.get("wallTime", 0)}
     m = massFlows(run)
@@ -133,12 +212,7 @@ def analyse(case, run, plot):
     row["dispersedShare"] = round(dispersedShare(x, phase, dp), 4)
     row["pattern"] = ("dispersed" if row["dispersedShare"] > PATTERN["dispersed"]
                       else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
-    pdir = os.path.join(run, "postProcessing", "pressure")
-    if os.path.isdir(pdir):
-        tp = max(os.listdir(pdir), key=float)
-        d = np.loadtxt(os.path.join(pdir, tp, "centreline_p.xy"))
-        mid = (d[:, 0] > 0.1 * L) & (d[:, 0] < 0.9 * L)
-        row["dpdx"] = round(float(np.polyfit(d[mid, 0], d[mid, 1], 1)[0]), 3)
+    row["dpdx"] = meanGradient(run, L)
     if plot:
         import matplotlib
         matplotlib.use("Agg")
@@ -153,6 +227,30 @@ def analyse(case, run, plot):
         sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % row["run"]))
         plt.close(fig)
     return row, (xc, h), failures
+
+
+def writeComparison(case, rows):
+    """comparison.csv: per case, the SPH (laminar) run beside its interFoam
+    twin (runs named <case>_laminar and <case>_interFoam)."""
+    byName = {r["run"]: r for r in rows}
+    keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x"))
+    out = []
+    for name, r in byName.items():
+        if not name.endswith("_laminar"):
+            continue
+        twin = byName.get(name[: -len("_laminar")] + "_interFoam")
+        if twin is None:
+            continue
+        for k in keys:
+            if k in r and k in twin:
+                diff = r[k] - twin[k]
+                rel = diff / twin[k] if twin[k] else float("nan")
+                out.append({"case": name[: -len("_laminar")], "measure": k, "sphFoam": r[k], "interFoam": twin[k],
+                            "difference": round(diff, 6), "relative": round(rel, 4)})
+    if out:
+        sphFields.writeCsv(os.path.join(case, "comparison.csv"), list(out[0]), out)
+        for o in out:
+            print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)" % o)
 
 
 def main(argv):
@@ -171,6 +269,7 @@ def main(argv):
         series[row["run"]] = s
         failures += f
     sphFields.writeValidation(case, rows)
+    writeComparison(case, rows)
     if plot:
         import matplotlib
         matplotlib.use("Agg")

@@ -2,7 +2,13 @@
 """Writes one SPH case of the oil-water pipe from caseParameters.
 
     makeCase.py [--case caseN] [--variant laminar|artificial]
-                [--rows N] [--length L] [--end-time T] outDir
+                [--rows N] [--length L] [--end-time T]
+                [--solver sph|interFoam] [--procs N] outDir
+
+--solver interFoam writes the OpenFOAM twin of the same case (OpenFOAM
+v1912 as Debian packages it): the mesh on the SPH lattice (one cell per
+fluid particle, constant/polyMesh written directly), setFieldsDict, the fields with eq. 29 at both inlets
+(fixedProfile), laminar interFoam, the same sampling lines.
 
 The geometry (README.md): a horizontal 2-D pipe of height D from the water
 inlet (x = 0) to the outlet (x = L); the oil enters from above through a
@@ -109,10 +115,344 @@ def write(path, location, obj, body, meta):
         fh.write(HEADER % (location, obj, meta[0], meta[1]) + body + FOOTER)
     os.replace(tmp, path)
 
+OF_HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
+  =========                 |
+  \\\\      /  F ield         | OpenFOAM v1912: the interFoam twin of an sphFoam case
+   \\\\    /   O peration     | written by makeCase.py from caseParameters
+    \\\\  /    A nd           | (%s): edit those, not this
+     \\\\/     M anipulation  |
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       %s;
+    location    "%s";
+    object      %s;
+}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+"""
+
+
+def writeOf(out, location, obj, body, meta, cls="dictionary"):
+    path = os.path.join(out, location, obj)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        fh.write(OF_HEADER % ("%s, %s variant" % meta, cls, location, obj) + body + FOOTER)
+    os.replace(tmp, path)
+
+
+def profileTable(v, direction, s0, width, n=41):
+    """eq. 29 as a fixedProfile table: the velocity against the coordinate
+    along the section (from its centre s0), v (1 - (r/R)^4) along `direction`."""
+    R = width / 2
+    rows = []
+    for k in range(n):
+        r = -R + 2 * R * k / (n - 1)
+        m = v * (1 - (r / R) ** 4)
+        rows.append("(%s (%s %s 0))" % (g(s0 + r), g(m * direction[0]), g(m * direction[1])))
+    return "table\n        (\n            %s\n        )" % "\n            ".join(rows)
+
+
+def insidePolygon(p, poly):
+    """Even-odd test of point p against the polygon's edges."""
+    inside = False
+    for k in range(len(poly)):
+        (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % len(poly)]
+        if (y0 > p[1]) != (y1 > p[1]) and p[0] < x0 + (p[1] - y0) * (x1 - x0) / (y1 - y0):
+            inside = not inside
+    return inside
+
+
+def writePolyMesh(out, geo, rows, t, meta):
+    """The interFoam mesh on the SPH lattice: one square cell per fluid
+    particle of the SPH case (the pipe, and the branch's cells whose centre
+    is inside it), so that both codes see the same staircase walls; one cell
+    thick. Written directly as constant/polyMesh (internal faces in upper
+    triangular order, then the patches). Returns the cell count."""
+    D, L, dp = geo.D, geo.L, geo.dp
+    nx = int(round(L / dp))
+    ny = int(math.ceil(geo.top / dp))
+    branch = geo.branch(0)
+    keep = {}
+    for j in range(ny):
+        for i in range(nx):
+            c = ((i + 0.5) * dp, (j + 0.5) * dp)
+            if c[1] < D or insidePolygon(c, branch):
+                keep[(i, j)] = len(keep)
+
+    def beyondOilInlet(i, j):
+        # a removed cell across the oil inlet plane, within the section
+        c = ((i + 0.5) * dp - geo.M[0], (j + 0.5) * dp - geo.M[1])
+        s = c[0] * geo.d[0] + c[1] * geo.d[1]
+        u = c[0] * geo.t[0] + c[1] * geo.t[1]
+        return s < geo.sEnd and abs(u) < D / 2
+
+    pointIndex = {}
+
+    def pt(i, j, k):
+        key = (i, j, k)
+        if key not in pointIndex:
+            pointIndex[key] = len(pointIndex)
+        return pointIndex[key]
+
+    internal, owner, neighbour = [], [], []
+    patches = {"waterInlet": [], "oilInlet": [], "outlet": [], "walls": [], "frontAndBack": []}
+    cells = sorted(keep.items(), key=lambda kv: kv[1])
+    for (i, j), c in cells:
+        if (i + 1, j) in keep:
+            internal.append((pt(i + 1, j, 0), pt(i + 1, j + 1, 0), pt(i + 1, j + 1, 1), pt(i + 1, j, 1)))
+            owner.append(c)
+            neighbour.append(keep[(i + 1, j)])
+        if (i, j + 1) in keep:
+            internal.append((pt(i, j + 1, 0), pt(i, j + 1, 1), pt(i + 1, j + 1, 1), pt(i + 1, j + 1, 0)))
+            owner.append(c)
+            neighbour.append(keep[(i, j + 1)])
+    for (i, j), c in cells:
+        sides = [((i - 1, j), (pt(i, j, 0), pt(i, j, 1), pt(i, j + 1, 1), pt(i, j + 1, 0)), "x-"),
+                 ((i + 1, j), (pt(i + 1, j, 0), pt(i + 1, j + 1, 0), pt(i + 1, j + 1, 1), pt(i + 1, j, 1)), "x+"),
+                 ((i, j - 1), (pt(i, j, 0), pt(i + 1, j, 0), pt(i + 1, j, 1), pt(i, j, 1)), "y-"),
+                 ((i, j + 1), (pt(i, j + 1, 0), pt(i, j + 1, 1), pt(i + 1, j + 1, 1), pt(i + 1, j + 1, 0)), "y+")]
+        for other, face, side in sides:
+            if other in keep:
+                continue
+            if side == "x-" and i == 0 and j < rows:
+                name = "waterInlet"
+            elif side == "x+" and i == nx - 1 and j < rows:
+                name = "outlet"
+            elif j >= rows and beyondOilInlet(*other):
+                name = "oilInlet"
+            else:
+                name = "walls"
+            patches[name].append((face, c))
+        patches["frontAndBack"].append(((pt(i, j, 0), pt(i, j + 1, 0), pt(i + 1, j + 1, 0), pt(i + 1, j, 0)), c))
+        patches["frontAndBack"].append(((pt(i, j, 1), pt(i + 1, j, 1), pt(i + 1, j + 1, 1), pt(i, j + 1, 1)), c))
+    faces = list(internal)
+    order = ["waterInlet", "oilInlet", "outlet", "walls", "frontAndBack"]
+    boundary = []
+    for name in order:
+        boundary.append((name, len(patches[name]), len(faces)))
+        for face, c in patches[name]:
+            faces.append(face)
+            owner.append(c)
+    points = [None] * len(pointIndex)
+    for (i, j, k), n in pointIndex.items():
+        points[n] = (i * dp, j * dp, k * t)
+    note = "nPoints:%d  nCells:%d  nFaces:%d  nInternalFaces:%d" % (len(points), len(keep), len(faces), len(internal))
+    mesh = os.path.join(out, "constant", "polyMesh")
+    os.makedirs(mesh, exist_ok=True)
+
+    def writeList(obj, cls, items, fmt):
+        header = OF_HEADER % ("%s, %s variant" % meta, cls, "constant/polyMesh", obj)
+        header = header.replace("    object      %s;" % obj, "    note        \"%s\";\n    object      %s;" % (note, obj))
+        path = os.path.join(mesh, obj)
+        with open(path + ".tmp", "w") as fh:
+            fh.write(header + "%d\n(\n" % len(items) + "\n".join(fmt(x) for x in items) + "\n)\n")
+        os.replace(path + ".tmp", path)
+
+    writeList("points", "vectorField", points, lambda p: "(%s %s %s)" % (g(p[0]), g(p[1]), g(p[2])))
+    writeList("faces", "faceList", faces, lambda f: "4(%d %d %d %d)" % f)
+    writeList("owner", "labelList", owner, str)
+    writeList("neighbour", "labelList", neighbour, str)
+    types = {"walls": "wall", "frontAndBack": "empty"}
+    body = "%d\n(\n" % len(boundary) + "".join(
+        "    %s\n    {\n        type            %s;\n%s        nFaces          %d;\n        startFace       %d;\n    }\n"
+        % (name, types.get(name, "patch"), "        inGroups        List<word> 1(wall);\n" if name == "walls" else "",
+           n, start) for name, n, start in boundary) + ")\n"
+    path = os.path.join(mesh, "boundary")
+    with open(path + ".tmp", "w") as fh:
+        fh.write(OF_HEADER % ("%s, %s variant" % meta, "polyBoundaryMesh", "constant/polyMesh", "boundary") + body)
+    os.replace(path + ".tmp", path)
+    return len(keep)
+
+
+def writeInterFoam(out, par, geo, vOil, vWater, rows, endTime, procs, meta):
+    D, L, dp = geo.D, geo.L, geo.dp
+    t = dp                                       # one cell thick (2-D)
+    nCells = writePolyMesh(out, geo, rows, t, meta)
+    # eq. 29 at both inlets, as functions of the face centre's coordinate
+    # along the section (fixedProfile: profile(Cf . direction - origin))
+    s2 = math.sqrt(2)
+    tOil = geo.t
+    sOil = tOil[0] * geo.oilOrigin[0] + tOil[1] * geo.oilOrigin[1]
+    uBody = """dimensions      [0 1 -1 0 0 0 0];
+internalField   uniform (0 0 0);
+
+boundaryField
+{
+    waterInlet
+    {
+        type        fixedProfile;
+        profile     %s;
+        direction   (0 1 0);
+        origin      0;
+    }
+    oilInlet
+    {
+        type        fixedProfile;
+        profile     %s;
+        direction   (%s %s 0);
+        origin      0;
+    }
+    outlet      { type pressureInletOutletVelocity; value uniform (0 0 0); }
+    walls       { type noSlip; }
+    frontAndBack { type empty; }
+}
+""" % (profileTable(vWater, (1, 0), D / 2, D), profileTable(vOil, geo.d, sOil, D), g(tOil[0]), g(tOil[1]))
+    writeOf(out, "0", "U", uBody, meta, "volVectorField")
+    writeOf(out, "0", "alpha.water.orig", """dimensions      [0 0 0 0 0 0 0];
+internalField   uniform 1;
+
+boundaryField
+{
+    waterInlet  { type fixedValue; value uniform 1; }
+    oilInlet    { type fixedValue; value uniform 0; }
+    outlet      { type inletOutlet; inletValue uniform 1; value uniform 1; }
+    walls       { type zeroGradient; }
+    frontAndBack { type empty; }
+}
+""", meta, "volScalarField")
+    writeOf(out, "0", "p_rgh", """dimensions      [1 -1 -2 0 0 0 0];
+internalField   uniform 0;
+
+boundaryField
+{
+    waterInlet  { type fixedFluxPressure; value uniform 0; }
+    oilInlet    { type fixedFluxPressure; value uniform 0; }
+    outlet      { type fixedValue; value uniform 0; }   // hydrostatic at the outlet, as the SPH case
+    walls       { type fixedFluxPressure; value uniform 0; }
+    frontAndBack { type empty; }
+}
+""", meta, "volScalarField")
+    writeOf(out, "system", "setFieldsDict", """defaultFieldValues ( volScalarFieldValue alpha.water 1 );
+
+regions
+(
+    // the branch, above the pipe's top wall, starts full of oil
+    boxToCell { box (-1 %s -1) (%s 1 1); fieldValues ( volScalarFieldValue alpha.water 0 ); }
+);
+""" % (g(D), g(L + 1)), meta)
+    writeOf(out, "constant", "transportProperties", """phases          (water oil);
+
+water { transportModel Newtonian; nu %s; rho %s; }
+oil   { transportModel Newtonian; nu %s; rho %s; }
+
+sigma           0;
+""" % (g(par["nuWater"]), g(par["rhoWater"]), g(par["nuOil"]), g(par["rhoOil"])), meta)
+    writeOf(out, "constant", "turbulenceProperties", "simulationType  laminar;\n", meta)
+    writeOf(out, "constant", "g", "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-par["g"]),
+            meta, "uniformDimensionedVectorField")
+    writeOf(out, "system", "fvSchemes", """ddtSchemes      { default Euler; }
+gradSchemes     { default Gauss linear; }
+divSchemes
+{
+    div(rhoPhi,U)   Gauss linearUpwind grad(U);
+    div(phi,alpha)  Gauss vanLeer;
+    div(phirb,alpha) Gauss linear;
+    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes   { default corrected; }
+""", meta)
+    writeOf(out, "system", "fvSolution", """solvers
+{
+    "alpha.water.*"
+    {
+        nAlphaCorr      2;
+        nAlphaSubCycles 1;
+        cAlpha          1;
+        MULESCorr       yes;
+        nLimiterIter    3;
+        solver          smoothSolver;
+        smoother        symGaussSeidel;
+        tolerance       1e-8;
+        relTol          0;
+    }
+    "pcorr.*"   { solver PCG; preconditioner DIC; tolerance 1e-5; relTol 0; }
+    p_rgh       { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0.05; }
+    p_rghFinal  { $p_rgh; relTol 0; }
+    "U.*"       { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
+}
+
+PIMPLE
+{
+    momentumPredictor no;
+    nOuterCorrectors 1;
+    nCorrectors     3;
+    nNonOrthogonalCorrectors 1;
+}
+
+relaxationFactors { equations { ".*" 1; } }
+""", meta)
+    stations = [0.25 * L, 0.5 * L, 0.75 * L] if L < 1.5 else [0.5, 1.0, 1.5]
+    lines = "\n".join("            x%s { type uniform; axis y; start (%s 0 %s); end (%s %s %s); nPoints %d; }"
+                      % (g(round(x * 1000)), g(x), g(t / 2), g(x), g(D), g(t / 2), rows + 1) for x in stations)
+    writeOf(out, "system", "controlDict", """application     interFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         %s;
+deltaT          1e-5;
+writeControl    adjustableRunTime;
+writeInterval   %s;
+purgeWrite      0;
+writeFormat     ascii;          // read back by ../analysis/oilWaterPipe.py
+writePrecision  8;
+timeFormat      general;
+timePrecision   6;
+runTimeModifiable yes;
+adjustTimeStep  yes;
+maxCo           0.5;
+maxAlphaCo      0.5;
+maxDeltaT       1e-3;
+
+functions
+{
+    // the same lines as the SPH case
+    stations
+    {
+        type            sets;
+        libs            ("libsampling.so");
+        writeControl    writeTime;
+        interpolationScheme cellPoint;
+        setFormat       raw;
+        fields          (U alpha.water);
+        sets
+        (
+%s
+        );
+    }
+    pressure
+    {
+        type            sets;
+        libs            ("libsampling.so");
+        writeControl    writeTime;
+        interpolationScheme cellPoint;
+        setFormat       raw;
+        fields          (p);
+        sets
+        (
+            centreline { type uniform; axis x; start (0 %s %s); end (%s %s %s); nPoints 101; }
+        );
+    }
+}
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), lines, g(D / 2), g(t / 2), g(L), g(D / 2), g(t / 2)), meta)
+    # slabs along the pipe (Debian's OpenFOAM has no scotch)
+    writeOf(out, "system", "decomposeParDict", "numberOfSubdomains %d;\nmethod          simple;\n"
+            "simpleCoeffs    { n (%d 1 1); delta 0.001; }\n" % (max(1, procs), max(1, procs)), meta)
+    print("makeCase.py: %s: the interFoam twin (%s, %s variant), %d cells, endTime %s s"
+          % (out, meta[0], meta[1], nCells, g(endTime)))
+    return 0
+
+
 
 def main(argv):
     args = list(argv[1:])
-    opts = {"--case": "case1", "--variant": "laminar", "--rows": None, "--length": None, "--end-time": "10"}
+    opts = {"--case": "case1", "--variant": "laminar", "--rows": None, "--length": None, "--end-time": "10",
+            "--solver": "sph", "--procs": "1"}
     for k in list(opts):
         if k in args:
             i = args.index(k)
@@ -127,6 +467,9 @@ def main(argv):
     if opts["--case"] not in cases:
         print("makeCase.py: unknown case '%s'; valid: %s" % (opts["--case"], " ".join(sorted(cases))), file=sys.stderr)
         return 1
+    if opts["--solver"] not in ("sph", "interFoam"):
+        print("makeCase.py: unknown solver '%s'; valid: sph interFoam" % opts["--solver"], file=sys.stderr)
+        return 1
     if opts["--variant"] not in ("laminar", "artificial"):
         print("makeCase.py: unknown variant '%s'; valid: laminar artificial" % opts["--variant"], file=sys.stderr)
         return 1
@@ -138,6 +481,8 @@ def main(argv):
     meta = (opts["--case"], opts["--variant"])
     rw, ro, grav = par["rhoWater"], par["rhoOil"], par["g"]
     R = D / 2
+    if opts["--solver"] == "interFoam":
+        return writeInterFoam(out, par, geo, vOil, vWater, rows, float(opts["--end-time"]), int(opts["--procs"]), meta)
 
     # Hydrostatic start, continuous across y = D: water below, oil in the
     # branch, on the positive level of the outlet pressure.
