@@ -231,22 +231,22 @@ def analyse(case, run, plot):
 
 def writeComparison(case, rows):
     """comparison.csv: per case, the SPH (laminar) run beside its interFoam
-    twin (runs named <case>_laminar and <case>_interFoam)."""
+    twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma])."""
     byName = {r["run"]: r for r in rows}
     keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x"))
     out = []
     for name, r in byName.items():
-        if not name.endswith("_laminar"):
+        if "_laminar" not in name:
             continue
-        twin = byName.get(name[: -len("_laminar")] + "_interFoam")
+        twin = byName.get(name.replace("_laminar", "_interFoam"))
         if twin is None:
             continue
         for k in keys:
             if k in r and k in twin:
                 diff = r[k] - twin[k]
                 rel = diff / twin[k] if twin[k] else float("nan")
-                out.append({"case": name[: -len("_laminar")], "measure": k, "sphFoam": r[k], "interFoam": twin[k],
-                            "difference": round(diff, 6), "relative": round(rel, 4)})
+                out.append({"case": name.replace("_laminar", ""), "measure": k, "sphFoam": r[k],
+                            "interFoam": twin[k], "difference": round(diff, 6), "relative": round(rel, 4)})
     if out:
         sphFields.writeCsv(os.path.join(case, "comparison.csv"), list(out[0]), out)
         for o in out:

@@ -3,7 +3,10 @@
 
     makeCase.py [--case caseN] [--variant laminar|artificial]
                 [--rows N] [--length L] [--end-time T]
-                [--solver sph|interFoam] [--procs N] outDir
+                [--solver sph|interFoam] [--procs N] [--sigma] outDir
+
+--sigma: the oil-water surface tension of caseParameters in the case
+(SPH: surfaceTension csf; interFoam: sigma); without it sigma is 0.
 
 --solver interFoam writes the OpenFOAM twin of the same case (OpenFOAM
 v1912 as Debian packages it): the mesh on the SPH lattice (one cell per
@@ -268,7 +271,7 @@ def writePolyMesh(out, geo, rows, t, meta):
     return len(keep)
 
 
-def writeInterFoam(out, par, geo, vOil, vWater, rows, endTime, procs, meta):
+def writeInterFoam(out, par, geo, vOil, vWater, rows, endTime, procs, meta, sigma):
     D, L, dp = geo.D, geo.L, geo.dp
     t = dp                                       # one cell thick (2-D)
     nCells = writePolyMesh(out, geo, rows, t, meta)
@@ -339,8 +342,8 @@ regions
 water { transportModel Newtonian; nu %s; rho %s; }
 oil   { transportModel Newtonian; nu %s; rho %s; }
 
-sigma           0;
-""" % (g(par["nuWater"]), g(par["rhoWater"]), g(par["nuOil"]), g(par["rhoOil"])), meta)
+sigma           %s;
+""" % (g(par["nuWater"]), g(par["rhoWater"]), g(par["nuOil"]), g(par["rhoOil"]), g(sigma)), meta)
     writeOf(out, "constant", "turbulenceProperties", "simulationType  laminar;\n", meta)
     writeOf(out, "constant", "g", "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-par["g"]),
             meta, "uniformDimensionedVectorField")
@@ -453,6 +456,8 @@ def main(argv):
     args = list(argv[1:])
     opts = {"--case": "case1", "--variant": "laminar", "--rows": None, "--length": None, "--end-time": "10",
             "--solver": "sph", "--procs": "1"}
+    withSigma = "--sigma" in args
+    args = [a for a in args if a != "--sigma"]
     for k in list(opts):
         if k in args:
             i = args.index(k)
@@ -478,11 +483,13 @@ def main(argv):
     rows = int(opts["--rows"] or par["rows"])
     geo = Geometry(par, rows, float(opts["--length"] or par["L"]))
     D, L, dp = geo.D, geo.L, geo.dp
-    meta = (opts["--case"], opts["--variant"])
+    meta = (opts["--case"], opts["--variant"] + (", sigma %s N/m" % g(par["sigma"]) if withSigma else ""))
+    sigma = par["sigma"] if withSigma else 0.0
     rw, ro, grav = par["rhoWater"], par["rhoOil"], par["g"]
     R = D / 2
     if opts["--solver"] == "interFoam":
-        return writeInterFoam(out, par, geo, vOil, vWater, rows, float(opts["--end-time"]), int(opts["--procs"]), meta)
+        return writeInterFoam(out, par, geo, vOil, vWater, rows, float(opts["--end-time"]), int(opts["--procs"]), meta,
+                              sigma)
 
     # Hydrostatic start, continuous across y = D: water below, oil in the
     # branch, on the positive level of the outlet pressure.
@@ -530,7 +537,9 @@ densityDiffusion { type none; }
 boundary        { type noSlip; }
 shifting        { type fickian; coefficient 2; maxDisplacement 0.1; }
 smoothingLength { type variable; k 1; epsilon 0.1; }
-""" % viscosity, meta)
+surfaceTension  %s
+""" % (viscosity, "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
+       else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters"), meta)
 
     # eq. 29 across each inlet: r from the inlet's centre line
     rWater = "(y - %s)" % g(D / 2)
