@@ -221,3 +221,45 @@ TEST_F(OpenBoundaryCaseTest, aMisspeltZoneKeywordIsReported)
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("keyword 'inflow.rampTme'"), std::string::npos) << r.output;
 }
+
+// steadyState stops the run once outflow = inflow over its window, writing
+// the state, long before endTime.
+TEST_F(OpenBoundaryCaseTest, steadyStateStopsTheRunOnceTheMassFlowsBalance)
+{
+    ASSERT_EQ(run("sphParticles").status, 0);
+    write("system/controlDict", controlDict(5, 1) +
+                                    "functions { equilibrium { type steadyState; interval 20; window 0.4; "
+                                    "tolerance 0.15; minTime 0.3; } }\n");
+    const Result r = run("sphFoam");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto at = r.output.find("steadyState equilibrium: steady at time ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const double t = std::stod(r.output.substr(at + 40));
+    EXPECT_GE(t, 0.4);
+    EXPECT_LT(t, 3.0) << "steady well before endTime";
+    EXPECT_NE(r.output.find("(steady state)"), std::string::npos) << "the state is written";
+    EXPECT_FALSE(fs::exists(dir / "5")) << "the run stopped before endTime";
+    EXPECT_TRUE(fs::exists(dir / "postProcessing/equilibrium/0/steadyState.dat"));
+}
+
+TEST_F(OpenBoundaryCaseTest, steadyStateWithoutOpenBoundariesOrMonitorsIsAnError)
+{
+    ASSERT_EQ(run("sphParticles").status, 0);
+    write("system/controlDict", controlDict(0.01, 0.01) +
+                                    "functions { equilibrium { type steadyState; window 0.4; massFlow no; } }\n");
+    Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("watches nothing"), std::string::npos) << r.output;
+    // Without open boundaries (the buffers generated away with them).
+    fs::remove(dir / "constant/openBoundaries");
+    write("system/controlDict", controlDict(0.01, 0.01));
+    r = run("sphFoam");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("hold inlet or outlet buffers but the case has no constant/openBoundaries"),
+              std::string::npos) << r.output;
+    ASSERT_EQ(run("sphParticles").status, 0);
+    write("system/controlDict", controlDict(0.01, 0.01) + "functions { equilibrium { type steadyState; window 0.4; } }\n");
+    r = run("sphFoam");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("massFlow needs open boundaries"), std::string::npos) << r.output;
+}

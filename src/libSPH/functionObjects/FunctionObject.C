@@ -1,5 +1,6 @@
 #include "FunctionObject.H"
 #include "SetsFunctionObject.H"
+#include "SteadyStateFunctionObject.H"
 #include "error.H"
 
 #include <algorithm>
@@ -9,7 +10,7 @@ namespace sph
 
 const std::vector<std::string>& functionObjectTypes()
 {
-    static const std::vector<std::string> t{"sets"};
+    static const std::vector<std::string> t{"sets", "steadyState"};
     return t;
 }
 
@@ -44,7 +45,15 @@ std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionar
                                 + names + ")");
         }
         // Read even when disabled, so that a disabled entry is still checked.
-        auto fo = std::make_unique<SetsFunctionObject>(e.keyword(), d);
+        std::unique_ptr<FunctionObject> fo;
+        if (type == "steadyState")
+        {
+            fo = std::make_unique<SteadyStateFunctionObject>(e.keyword(), d);
+        }
+        else
+        {
+            fo = std::make_unique<SetsFunctionObject>(e.keyword(), d);
+        }
         if (d.getOrDefault<bool>("enabled", true))
         {
             list.push_back(std::move(fo));

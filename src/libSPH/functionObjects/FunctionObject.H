@@ -53,6 +53,10 @@ struct RunState
     // wall is sampled with the wall particles' mirrored velocities, the
     // field the model defines, so a point on the wall reads the wall speed.
     bool noSlipWalls = false;
+    // Open boundaries: the cumulative mass through each zone's plane (null
+    // without any) and which zones are inlets.
+    const std::vector<double>* openBoundaryMass = nullptr;
+    std::vector<bool> openBoundaryIsInlet;
 };
 
 class FunctionObject
@@ -69,6 +73,10 @@ public:
     // Checks the set-up against the fields of the run without writing
     // anything (sphFoam -dry-run); a FatalIOError names the keyword.
     virtual void check(const RunState& state) const { (void)state; }
+
+    // True when the function object wants the run to write and stop (a
+    // steady state reached).
+    virtual bool stopRequested() const { return false; }
 
 private:
     std::string name_;

@@ -73,6 +73,15 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
         throw FatalError("The particles' phases (" + a + " ) differ from constant/phaseProperties (" + b
                          + " ): generate the particles again with sphParticles");
     }
+    if (settings.openBoundaries.empty())
+    {
+        const auto byKind = f.countByKind();
+        if (byKind[static_cast<std::size_t>(ParticleKind::inlet)] || byKind[static_cast<std::size_t>(ParticleKind::outlet)])
+        {
+            throw FatalError("The particles hold inlet or outlet buffers but the case has no constant/openBoundaries: "
+                             "restore it, or generate the particles again with sphParticles");
+        }
+    }
     SystemBounds bounds;
     bounds.hMax = *std::max_element(f.h.begin(), f.h.end());
     if (settings.variableSmoothingLength && !(settings.h0 > 0))

@@ -223,6 +223,14 @@ RunState SolverCase::runState(bool writeTime) const
                    time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_, settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
                    settings_.periodic};
     state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
+    if (const OpenBoundaryCounts* c = system_->openBoundaryCounts())
+    {
+        state.openBoundaryMass = &c->massCrossed;
+        for (const OpenBoundaryZone& z : settings_.openBoundaries)
+        {
+            state.openBoundaryIsInlet.push_back(z.type == OpenBoundaryType::inlet);
+        }
+    }
     return state;
 }
 
@@ -329,6 +337,18 @@ void SolverCase::advance()
         write(why);
     }
     runFunctionObjects(writeTime);
+    for (const auto& fo : functions_)
+    {
+        if (!stop_ && fo->stopRequested())
+        {
+            // A monitor has settled (steadyState): the run ends here.
+            if (!writeTime)
+            {
+                write("steady state");
+            }
+            stop_ = true;
+        }
+    }
     monitor_->update(log_, time_, stepsDone_);
 
     const double minDeltaT = controls_.minDeltaT > 0 ? controls_.minDeltaT : 1e-6 * firstDeltaT_;

@@ -662,6 +662,18 @@ logInterval     200;
 
 functions
 {
+    // equilibrium (paper: "when the fluid velocities are constant"): stop once
+    // outflow = inflow and the downstream water holdup have settled over 1 s
+    equilibrium
+    {
+        type        steadyState;
+        interval    500;
+        window      1;
+        tolerance   0.02;
+        minTime     2;
+        massFlow    yes;
+        holdup      { phase water; min %s; max %s; }
+    }
     // across the pipe at three stations (x in mm in the names): velocity,
     // and the phase index (water 0, oil 1) for the interface height
     stations
@@ -686,7 +698,7 @@ functions
         }
     }
 }
-""" % (g(endTime), g(max(endTime / 20, 1e-3)), lines, g(D / 2), g(L), g(D / 2)), meta)
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L), g(D / 2)), meta)
     print("makeCase.py: %s (%s, %s variant): D/dp = %d, dp = %s m, L = %s m, endTime %s s"
           % (out, opts["--case"], opts["--variant"], rows, g(dp), g(L), g(endTime)))
     return 0
