@@ -28,7 +28,8 @@ Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
 --test: exit 1 when a run did not end, lost or gained more than 15 % of its
 particles, or an inlet's mean flow is off eq. 29's by more than 10 %.
 Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe) and
-holdup.png (the holdup along the pipe, all runs).
+holdup.png (the holdup along the pipe, all runs); for the interFoam twin
+pipe_<run>.png shows its cells coloured by alpha.water.
 """
 
 import glob
@@ -163,6 +164,24 @@ def analyseInterFoam(case, run, plot):
     row["roughness"] = round(float(np.std(h[down])), 4)
     row["smearedShare"] = round(float(((alpha > 0.1) & (alpha < 0.9) & inPipe).sum() / inPipe.sum()), 4)
     row["dpdx"] = meanGradient(run, L)
+    logPath = os.path.join(run, "log.interFoam")
+    if os.path.isfile(logPath):
+        clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", open(logPath).read())
+        row["wallTime"] = float(clock[-1]) if clock else float("nan")
+    if plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(12, 2.2))
+        # the cells (one per SPH particle, the same lattice) coloured by alpha.water
+        ax.scatter(C[:, 0], C[:, 1], s=min(20, max(0.3, 3e4 / len(C))), marker="s", c=alpha, cmap="RdBu",
+                   vmin=-0.2, vmax=1.2, linewidths=0)
+        ax.set_xlim(0, L)
+        ax.set_ylim(0, D)
+        ax.set_title("%s, t = %s s (red: oil, blue: water)" % (row["run"], last), fontsize=9)
+        fig.tight_layout()
+        sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % row["run"]))
+        plt.close(fig)
     failures = [] if row["ended"] else ["%s: interFoam did not reach its end time" % row["run"]]
     return row, (xc, h), failures
 
@@ -218,7 +237,8 @@ def analyse(case, run, plot):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(12, 2.2))
-        ax.scatter(x[:, 0], x[:, 1], s=0.3, c=np.where(phase == 1, "#d95f02", "#1f78b4"), linewidths=0)
+        ax.scatter(x[:, 0], x[:, 1], s=min(20, max(0.3, 3e4 / len(x))), c=np.where(phase == 1, "#d95f02", "#1f78b4"),
+                   linewidths=0)
         ax.set_aspect("auto")
         ax.set_xlim(0, L)
         ax.set_ylim(0, D)
