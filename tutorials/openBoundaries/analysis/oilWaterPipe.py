@@ -97,6 +97,21 @@ def dispersedShare(x, phase, dp):
     return out / max(1, len(x))
 
 
+def pipePicture(case, name, points, L, D, title, **style):
+    """pipe_<name>.png: the points along the pipe, markers sized by their count."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(12, 2.2))
+    ax.scatter(points[:, 0], points[:, 1], s=min(20, max(0.3, 3e4 / len(points))), linewidths=0, **style)
+    ax.set_xlim(0, L)
+    ax.set_ylim(0, D)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % name))
+    plt.close(fig)
+
+
 def meanGradient(run, L):
     """dp/dx on the centre line (least squares over the middle 80 %),
     averaged over the sampled times of the run's last half (both codes'
@@ -169,19 +184,9 @@ def analyseInterFoam(case, run, plot):
         clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", open(logPath).read())
         row["wallTime"] = float(clock[-1]) if clock else float("nan")
     if plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(12, 2.2))
         # the cells (one per SPH particle, the same lattice) coloured by alpha.water
-        ax.scatter(C[:, 0], C[:, 1], s=min(20, max(0.3, 3e4 / len(C))), marker="s", c=alpha, cmap="RdBu",
-                   vmin=-0.2, vmax=1.2, linewidths=0)
-        ax.set_xlim(0, L)
-        ax.set_ylim(0, D)
-        ax.set_title("%s, t = %s s (red: oil, blue: water)" % (row["run"], last), fontsize=9)
-        fig.tight_layout()
-        sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % row["run"]))
-        plt.close(fig)
+        pipePicture(case, row["run"], C, L, D, "%s, t = %s s (red: oil, blue: water)" % (row["run"], last),
+                    marker="s", c=alpha, cmap="RdBu", vmin=-0.2, vmax=1.2)
     failures = [] if row["ended"] else ["%s: interFoam did not reach its end time" % row["run"]]
     return row, (xc, h), failures
 
@@ -233,19 +238,8 @@ def analyse(case, run, plot):
                       else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
     row["dpdx"] = meanGradient(run, L)
     if plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(12, 2.2))
-        ax.scatter(x[:, 0], x[:, 1], s=min(20, max(0.3, 3e4 / len(x))), c=np.where(phase == 1, "#d95f02", "#1f78b4"),
-                   linewidths=0)
-        ax.set_aspect("auto")
-        ax.set_xlim(0, L)
-        ax.set_ylim(0, D)
-        ax.set_title("%s, t = %s s (orange: oil, blue: water)" % (row["run"], last), fontsize=9)
-        fig.tight_layout()
-        sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % row["run"]))
-        plt.close(fig)
+        pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
+                    c=np.where(phase == 1, "#d95f02", "#1f78b4"))
     return row, (xc, h), failures
 
 
