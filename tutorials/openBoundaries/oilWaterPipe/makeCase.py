@@ -3,7 +3,7 @@
 
     makeCase.py [--case caseN] [--variant laminar|artificial]
                 [--rows N] [--length L] [--end-time T]
-                [--solver sph|interFoam] [--procs N] [--sigma] outDir
+                [--solver sph|interFoam] [--procs N] [--sigma] [--ramp-factor F] outDir
 
 --sigma: the oil-water surface tension of caseParameters in the case
 (SPH: surfaceTension csf; interFoam: sigma); without it sigma is 0.
@@ -455,7 +455,7 @@ functions
 def main(argv):
     args = list(argv[1:])
     opts = {"--case": "case1", "--variant": "laminar", "--rows": None, "--length": None, "--end-time": "10",
-            "--solver": "sph", "--procs": "1"}
+            "--solver": "sph", "--procs": "1", "--ramp-factor": None}
     withSigma = "--sigma" in args
     args = [a for a in args if a != "--sigma"]
     for k in list(opts):
@@ -494,6 +494,7 @@ def main(argv):
     # Hydrostatic start, continuous across y = D: water below, oil in the
     # branch, on the positive level of the outlet pressure.
     p0 = par["pressureLevel"]
+    rampTime = float(opts["--ramp-factor"] or par["rampFactor"]) * L / par["c0"]
     pWater = "%s + %s*%s*(%s - y)" % (g(p0), g(rw), g(grav), g(D / 2))
     pOil = "%s + %s*%s*(%s - y)" % (g(p0 - rw * grav * D / 2), g(ro), g(grav), g(D))
     write(os.path.join(out, "constant", "phaseProperties"), "constant", "phaseProperties",
@@ -590,9 +591,9 @@ outlet
     hydrostatic yes;
     p           "%s";
 }
-""" % (vec((0, D / 2)), g(D), geo.layersAxis, prof(vWater, rWater), pWater, g(par["rampTime"]),
+""" % (vec((0, D / 2)), g(D), geo.layersAxis, prof(vWater, rWater), pWater, g(rampTime),
        vec(geo.oilOrigin), g(D), geo.layersDiagonal, prof(vOil, rOil), g(s2), prof(vOil, rOil), g(s2), pOil,
-       g(par["rampTime"]), vec((L, D / 2)), g(D), geo.layersAxis, g(p0), pWater), meta)
+       g(rampTime), vec((L, D / 2)), g(D), geo.layersAxis, g(p0), pWater), meta)
 
     band = geo.branchBand()
     write(os.path.join(out, "system", "sphParticlesDict"), "system", "sphParticlesDict",
@@ -663,14 +664,15 @@ logInterval     200;
 functions
 {
     // equilibrium (paper: "when the fluid velocities are constant"): stop once
-    // outflow = inflow and the downstream water holdup have settled over 1 s
+    // outflow = inflow and the downstream water holdup have settled over 1 s,
+    // not before the end of the ramp plus that second
     equilibrium
     {
         type        steadyState;
         interval    500;
         window      1;
         tolerance   0.02;
-        minTime     2;
+        minTime     %s;
         massFlow    yes;
         holdup      { phase water; min %s; max %s; }
     }
@@ -698,7 +700,8 @@ functions
         }
     }
 }
-""" % (g(endTime), g(max(endTime / 20, 1e-3)), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L), g(D / 2)), meta)
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), g(rampTime + 1), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
+       g(D / 2)), meta)
     print("makeCase.py: %s (%s, %s variant): D/dp = %d, dp = %s m, L = %s m, endTime %s s"
           % (out, opts["--case"], opts["--variant"], rows, g(dp), g(L), g(endTime)))
     return 0
