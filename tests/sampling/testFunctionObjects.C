@@ -44,7 +44,7 @@ TEST(FunctionObjects, NoFunctionsNoObjects)
 {
     EXPECT_TRUE(makeFunctionObjects(control("")).empty());
     EXPECT_TRUE(makeFunctionObjects(control("functions {}\n")).empty());
-    EXPECT_EQ(functionObjectTypes(), (std::vector<std::string>{"sets"}));
+    EXPECT_EQ(functionObjectTypes(), (std::vector<std::string>{"sets", "steadyState"}));
 }
 
 TEST(FunctionObjects, SetsFunctionObject)
