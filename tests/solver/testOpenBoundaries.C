@@ -75,27 +75,30 @@ TEST(OpenBoundaryTransfer, convertsRecyclesAndRemoves)
         {Vector(0.5, 0.2, 0), ParticleKind::fluid},     // inside: unchanged
         {Vector(1.05, 0.2, 0), ParticleKind::fluid},    // entered the outlet buffer: outlet
         {Vector(1.35, 0.2, 0), ParticleKind::outlet},   // past the outlet buffer: removed
-        {Vector(-0.02, 0.3, 0), ParticleKind::fluid},   // pushed back into the inlet buffer: removed
+        {Vector(-0.2, 0.3, 0), ParticleKind::fluid},    // pushed deep (> depth/2) into the inlet buffer: removed
         {Vector(0.5, 0.2, 0), ParticleKind::wall},      // walls are never touched
+        {Vector(-0.02, 0.3, 0), ParticleKind::fluid},   // a shallow intrusion: stays fluid
     });
     t.prepare(f);
     ASSERT_EQ(f.extraVectors.count(inletVelocityName()), 1u);
     EXPECT_EQ(f.extraVectors[inletVelocityName()][0].x, 0.5) << "the inlet velocity is the generated U";
     EXPECT_EQ(f.extraVectors[inletVelocityName()][2].x, 0.0);
     t.transfer(f);
-    ASSERT_EQ(f.size(), 6u);
+    ASSERT_EQ(f.size(), 7u);
     const int fluid = static_cast<int>(ParticleKind::fluid);
     EXPECT_EQ(f.kind[0], fluid);
     EXPECT_EQ(f.kind[1], static_cast<int>(ParticleKind::inlet));
     EXPECT_EQ(f.kind[2], fluid);
     EXPECT_EQ(f.kind[3], static_cast<int>(ParticleKind::outlet));
     EXPECT_EQ(f.kind[4], static_cast<int>(ParticleKind::wall));
+    EXPECT_EQ(f.kind[5], fluid) << "the shallow intrusion";
+    EXPECT_EQ(f.position[5].x, -0.02);
     // The new inlet particle: one buffer depth behind the one that crossed,
     // with its velocity and inlet velocity.
-    EXPECT_EQ(f.kind[5], static_cast<int>(ParticleKind::inlet));
-    EXPECT_NEAR(f.position[5].x, 0.01 - 0.3, 1e-15);
-    EXPECT_EQ(f.position[5].y, 0.1);
-    EXPECT_EQ(f.extraVectors[inletVelocityName()][5].x, 0.5);
+    EXPECT_EQ(f.kind[6], static_cast<int>(ParticleKind::inlet));
+    EXPECT_NEAR(f.position[6].x, 0.01 - 0.3, 1e-15);
+    EXPECT_EQ(f.position[6].y, 0.1);
+    EXPECT_EQ(f.extraVectors[inletVelocityName()][6].x, 0.5);
     const OpenBoundaryCounts& c = t.totals();
     EXPECT_DOUBLE_EQ(c.massCrossed[0], 0.01 - 0.01) << "one particle in, one pushed back";
     EXPECT_DOUBLE_EQ(c.massCrossed[1], 0.01);

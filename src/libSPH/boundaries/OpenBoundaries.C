@@ -262,9 +262,12 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
                     f.kind[s] = outletKind;
                     totals_.massCrossed[static_cast<std::size_t>(z)] += f.mass[s];
                 }
-                else
+                else if (d > 0.5 * zone.depth)
                 {
-                    // Fluid pushed back into an inlet buffer would overlap it.
+                    // Fluid pushed deep into an inlet buffer would overlap it.
+                    // Shallower intrusions, a fraction of a spacing (the
+                    // nearest fluid row of a diagonal inlet sits 0.35 dp
+                    // from its plane), stay fluid and are pushed back.
                     keep = false;
                     totals_.massCrossed[static_cast<std::size_t>(z)] -= f.mass[s];
                     ++totals_.removed[static_cast<std::size_t>(z)];
