@@ -5,6 +5,7 @@
 // sigma/R inside; without the option nothing changes.
 #include "CellList.H"
 #include "DistributionPasses.H"
+#include "GeometryInputs.H"
 #include "ParticleKind.H"
 #include "SPHSystem.H"
 #include "TaitEquationOfState.H"
@@ -73,15 +74,7 @@ TEST(SurfaceTension, curvatureOfADiskIsOneOverRAndTheForcePressesItIn)
     ParticleFields f = box(s, dp, L, [&](const Vector& x) { return mag(x - c) < R; });
     CellList cells;
     cells.build(f.position, K::support * s.h0, s.periodic, 2);
-    RateInputs in;
-    in.n = static_cast<int>(f.size());
-    in.x = f.position.data();
-    in.u = f.U.data();
-    in.rho = f.rho.data();
-    in.m = f.mass.data();
-    in.h = f.h.data();
-    in.phase = f.phase.data();
-    in.kind = f.kind.data();
+    const RateInputs in = geometryInputs(f);
     std::vector<Vector> normal(f.size()), ace(f.size());
     surfaceTensionPass<K>(cells, f.position, in, s.h0, sigma, 2, normal.data(), ace.data());
     // The curvature weighted by |n| (the weight of each particle in the

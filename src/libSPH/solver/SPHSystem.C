@@ -1,4 +1,5 @@
 #include "SPHSystem.H"
+#include "GeometryInputs.H"
 #include "OpenBoundaryState.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
@@ -184,20 +185,6 @@ void SPHSystem::check(const std::vector<Vector>& x, const std::vector<Vector>& u
     }
     const std::size_t s = static_cast<std::size_t>(bad);
     throw FatalError(badParticleMessage(f_, settings_, s, x[s], u[s], rho[s], bounds_));
-}
-
-static RateInputs geometryInputs(const ParticleFields& f)
-{
-    RateInputs in;
-    in.n = static_cast<int>(f.size());
-    in.x = f.position.data();
-    in.u = f.U.data();
-    in.rho = f.rho.data();
-    in.m = f.mass.data();
-    in.h = f.h.data();
-    in.phase = f.phase.data();
-    in.kind = f.kind.data();
-    return in;
 }
 
 void SPHSystem::updateSmoothingLength()
