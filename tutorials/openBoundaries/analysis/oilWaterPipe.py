@@ -25,8 +25,10 @@ alpha.water, cell centres and sets; comparison.csv puts each case's SPH
 run (<case>_laminar) beside its twin (<case>_interFoam).
 
 Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
---test: exit 1 when a run did not end, lost or gained more than 15 % of its
-particles, or an inlet's mean flow is off eq. 29's by more than 10 %.
+--test: exit 1 when a run did not end, lost or gained more than 2 % of its
+particles (a sound run keeps its count to +-0.5 %: buffers recycle whole
+particles; the pipe that drained by tensile instability lost 2.7 % of them
+in 0.6 s, README.md), or an inlet's mean flow is off eq. 29's by more than 10 %.
 Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe) and
 holdup.png (the holdup along the pipe, all runs); for the interFoam twin
 pipe_<run>.png shows its cells coloured by alpha.water.
@@ -50,6 +52,8 @@ import sphFields  # noqa: E402
 
 # (dispersed share, roughness/D) thresholds of the pattern names
 PATTERN = {"dispersed": 0.05, "wavy": 0.05}
+# the largest share of its particles a sound run gains or loses (--test)
+COUNT_TOLERANCE = 0.02
 
 
 def parameters(run):
@@ -221,9 +225,9 @@ def analyse(case, run, plot):
             if err > 0.10:
                 failures.append("%s: %s %.4g differs from eq. 29's %.4g by %.0f %%"
                                 % (row["run"], name, row[name], row[name + "Eq29"], 100 * err))
-        if abs(row["particlesMax"] - row["particlesStart"]) > 0.15 * row["particlesStart"] or \
-           abs(row["particlesMin"] - row["particlesStart"]) > 0.15 * row["particlesStart"]:
-            failures.append("%s: the particle count left 15 %% of its start (%d-%d of %d)"
+        if abs(row["particlesMax"] - row["particlesStart"]) > COUNT_TOLERANCE * row["particlesStart"] or \
+           abs(row["particlesMin"] - row["particlesStart"]) > COUNT_TOLERANCE * row["particlesStart"]:
+            failures.append("%s: the particle count left 2 %% of its start (%d-%d of %d)"
                             % (row["run"], row["particlesMin"], row["particlesMax"], row["particlesStart"]))
     if not row["ended"]:
         failures.append("%s: did not reach its end time" % row["run"])

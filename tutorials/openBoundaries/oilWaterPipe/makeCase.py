@@ -525,8 +525,11 @@ oil
     write(os.path.join(out, "constant", "g"), "constant", "g",
           "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-grav), meta)
 
+    laminar = opts["--variant"] == "laminar"
     viscosity = ("{ type laminar; interfaceMean harmonic; laplacianCorrection yes; }"
-                 if opts["--variant"] == "laminar" else "{ type artificial; alpha 0.01; }   // per phase: phaseProperties")
+                 if laminar else "{ type artificial; alpha 0.01; }   // per phase: phaseProperties")
+    diffusion = ("{ type fourtakas; delta %s; }   // caseParameters: deltaLaminar" % g(par["deltaLaminar"])
+                 if laminar and par["deltaLaminar"] > 0 else "{ type none; }")
     write(os.path.join(out, "system", "sphSchemes"), "system", "sphSchemes",
           """// The paper's multiphase model (section 2.2): eq. 12 momentum, multiphase
 // Tait (phaseProperties), shifting and h_var.
@@ -534,12 +537,12 @@ kernel          wendlandC2;
 timeScheme      symplectic;
 momentum        multiphase;
 viscosity       %s
-densityDiffusion { type none; }
+densityDiffusion %s
 boundary        { type noSlip; }
 shifting        { type fickian; coefficient 2; maxDisplacement 0.1; }
 smoothingLength { type variable; k 1; epsilon 0.1; }
 surfaceTension  %s
-""" % (viscosity, "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
+""" % (viscosity, diffusion, "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
        else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters"), meta)
 
     # eq. 29 across each inlet: r from the inlet's centre line
