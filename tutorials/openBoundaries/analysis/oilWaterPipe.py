@@ -17,7 +17,11 @@ monitor), writes one row of validation.csv:
   dispersed particles (all neighbours within 2 dp of the other phase), and
   a pattern name from them (thresholds in PATTERN; a first criterion, not
   calibrated against the experiments);
-- the particle count over the run.
+- the particle count over the run;
+- the streamwise velocity across the pipe at the three stations (the
+  `stations` sets, averaged over the sampled times of the run's last
+  half), its peak per station in the row, and, in comparison.csv, its
+  RMS difference from the interFoam twin's over the twin's peak.
 
 Runs of the interFoam twin (makeCase.py --solver interFoam) give the
 holdup, interface heights, roughness and pressure gradient from their
@@ -29,8 +33,9 @@ Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
 particles (a sound run keeps its count to +-0.5 %: buffers recycle whole
 particles; the pipe that drained by tensile instability lost 2.7 % of them
 in 0.6 s, README.md), or an inlet's mean flow is off eq. 29's by more than 10 %.
-Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe) and
-holdup.png (the holdup along the pipe, all runs); for the interFoam twin
+Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe),
+holdup.png (the holdup along the pipe, all runs) and profiles.png (U_x
+across the pipe at the stations, all runs); for the interFoam twin
 pipe_<run>.png shows its cells coloured by alpha.water.
 """
 
@@ -135,6 +140,43 @@ def meanGradient(run, L):
     return round(float(np.mean(grads)), 3) if grads else float("nan")
 
 
+# run name -> {station in mm: (y, mean U_x)}, for comparison.csv and profiles.png
+PROFILES = {}
+
+
+def velocityStations(run):
+    """The streamwise velocity across the pipe at each station of the
+    `stations` sets (x<mm>_U.xy, both codes), averaged over the sampled
+    times of the run's last half: {mm: (y, mean U_x)}."""
+    sdir = os.path.join(run, "postProcessing", "stations")
+    if not os.path.isdir(sdir):
+        return {}
+    times = sorted((d for d in os.listdir(sdir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+    if not times:
+        return {}
+    tEnd = float(times[-1])
+    sums, counts = {}, {}
+    for tp in times:
+        if float(tp) < 0.5 * tEnd:
+            continue
+        for f in glob.glob(os.path.join(sdir, tp, "x*_U.xy")):
+            mm = int(re.match(r"x(\d+)_U\.xy", os.path.basename(f)).group(1))
+            d = np.loadtxt(f)
+            if mm in sums and len(sums[mm][0]) != len(d):
+                continue
+            y, ux = d[:, 0], d[:, 1]
+            sums[mm] = (y, sums[mm][1] + ux) if mm in sums else (y, ux.copy())
+            counts[mm] = counts.get(mm, 0) + 1
+    return {mm: (y, u / counts[mm]) for mm, (y, u) in sums.items()}
+
+
+def addProfiles(row, run):
+    profiles = velocityStations(run)
+    PROFILES[row["run"]] = profiles
+    for mm, (y, u) in sorted(profiles.items()):
+        row["Umax_x%d" % mm] = round(float(u.max()), 4)
+
+
 def readOfField(path):
     """The internalField of an ascii OpenFOAM volField (scalars or vectors)."""
     text = open(path).read()
@@ -183,6 +225,7 @@ def analyseInterFoam(case, run, plot):
     row["roughness"] = round(float(np.std(h[down])), 4)
     row["smearedShare"] = round(float(((alpha > 0.1) & (alpha < 0.9) & inPipe).sum() / inPipe.sum()), 4)
     row["dpdx"] = meanGradient(run, L)
+    addProfiles(row, run)
     logPath = os.path.join(run, "log.interFoam")
     if os.path.isfile(logPath):
         clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", open(logPath).read())
@@ -241,6 +284,7 @@ def analyse(case, run, plot):
     row["pattern"] = ("dispersed" if row["dispersedShare"] > PATTERN["dispersed"]
                       else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
     row["dpdx"] = meanGradient(run, L)
+    addProfiles(row, run)
     if plot:
         pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
                     c=np.where(phase == 1, "#d95f02", "#1f78b4"))
@@ -251,7 +295,8 @@ def writeComparison(case, rows):
     """comparison.csv: per case, the SPH (laminar) run beside its interFoam
     twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma])."""
     byName = {r["run"]: r for r in rows}
-    keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x"))
+    keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
+        + sorted((k for k in rows[0] if k.startswith("Umax_x")), key=lambda k: int(k[6:]))
     out = []
     for name, r in byName.items():
         if "_laminar" not in name:
@@ -265,10 +310,36 @@ def writeComparison(case, rows):
                 rel = diff / twin[k] if twin[k] else float("nan")
                 out.append({"case": name.replace("_laminar", ""), "measure": k, "sphFoam": r[k],
                             "interFoam": twin[k], "difference": round(diff, 6), "relative": round(rel, 4)})
+        # the whole profiles: RMS of the difference on the twin's points, over the twin's peak
+        mine, theirs = PROFILES.get(name, {}), PROFILES.get(twin["run"], {})
+        for mm in sorted(set(mine) & set(theirs)):
+            (y1, u1), (y2, u2) = mine[mm], theirs[mm]
+            rms = float(np.sqrt(np.mean((np.interp(y2, y1, u1) - u2) ** 2)))
+            out.append({"case": name.replace("_laminar", ""), "measure": "Uprofile_x%d_rms" % mm, "sphFoam": "",
+                        "interFoam": "", "difference": round(rms, 6), "relative": round(rms / max(u2.max(), 1e-12), 4)})
     if out:
         sphFields.writeCsv(os.path.join(case, "comparison.csv"), list(out[0]), out)
         for o in out:
             print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)" % o)
+
+
+def profilePlot(case, plt):
+    """profiles.png: U_x across the pipe at each station, every run."""
+    stations = sorted(set(mm for p in PROFILES.values() for mm in p))
+    if not stations:
+        return
+    fig, axes = plt.subplots(1, len(stations), figsize=(3 * len(stations), 3.6), sharey=True, squeeze=False)
+    for ax, mm in zip(axes[0], stations):
+        for name, p in PROFILES.items():
+            if mm in p:
+                y, u = p[mm]
+                ax.plot(u, 1e3 * y, "s--" if "interFoam" in name else "o-", ms=3, label=name)
+        ax.set_title("x = %g m" % (mm / 1000.0))
+        ax.set_xlabel("U_x [m/s] (mean, last half)")
+    axes[0][0].set_ylabel("y [mm]")
+    axes[0][-1].legend(fontsize=6)
+    fig.tight_layout()
+    sphFields.savePng(fig, os.path.join(case, "profiles.png"))
 
 
 def main(argv):
@@ -301,6 +372,7 @@ def main(argv):
         ax.legend(fontsize=7)
         fig.tight_layout()
         sphFields.savePng(fig, os.path.join(case, "holdup.png"))
+        profilePlot(case, plt)
     for f in failures:
         print("FAILED: " + f)
     return 1 if (failures and test) else 0
