@@ -37,10 +37,7 @@ std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const 
 {
 #ifdef SPH_HAVE_CUDA
     std::string why;
-    // Open boundaries on the GPU are compiled but not yet checked against
-    // the CPU on a GPU: auto keeps such cases on the CPU, cuda runs them.
-    const bool gpuAllowed = device == DeviceChoice::cuda || settings.openBoundaries.empty();
-    if (device != DeviceChoice::cpu && gpuAllowed && cudaDevicePresent(&why))
+    if (device != DeviceChoice::cpu && cudaDevicePresent(&why))
     {
         return makeCudaSystem(std::move(fields), settings);
     }
