@@ -10,6 +10,7 @@
 #include "ParticleFields.H"
 
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ struct RunState
     // without any) and which zones are inlets.
     const std::vector<double>* openBoundaryMass = nullptr;
     std::vector<bool> openBoundaryIsInlet;
+    // The solver's log, for what a function object reports (null: std::cout).
+    std::ostream* log = nullptr;
 };
 
 class FunctionObject

@@ -136,16 +136,17 @@ void SteadyStateFunctionObject::execute(const RunState& state)
     file_.flush();
     if (steady && !steady_)
     {
-        std::cout << "steadyState " << name() << ": steady at time " << s.t << " over the last " << span << " s";
+        std::ostream& log = state.log ? *state.log : std::cout;
+        log << "steadyState " << name() << ": steady at time " << s.t << " over the last " << span << " s";
         if (massFlow_)
         {
-            std::cout << ", inflow " << in << " kg/s, outflow " << out << " kg/s";
+            log << ", inflow " << in << " kg/s, outflow " << out << " kg/s";
         }
         if (holdup_)
         {
-            std::cout << ", " << holdupPhase_ << " holdup " << s.holdup << " (range " << hMax - hMin << ")";
+            log << ", " << holdupPhase_ << " holdup " << s.holdup << " (range " << hMax - hMin << ")";
         }
-        std::cout << (stop_ ? ": stopping" : "") << '\n';
+        log << (stop_ ? ": stopping" : "") << '\n';
     }
     steady_ = steady;
 }

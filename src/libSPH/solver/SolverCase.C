@@ -218,6 +218,7 @@ RunState SolverCase::runState(bool writeTime) const
                    time_, index_, timeName(time_, controls_.timePrecision), writeTime, caseDir_, settings_.dimensions, [&ev](double r, double h) { return ev.W(r, h); }, ev.support(),
                    settings_.periodic};
     state.noSlipWalls = settings_.features.boundary == BoundaryChoice::noSlip;
+    state.log = &log_;
     if (const OpenBoundaryCounts* c = system_->openBoundaryCounts())
     {
         state.openBoundaryMass = &c->massCrossed;

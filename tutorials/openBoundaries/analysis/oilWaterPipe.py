@@ -121,19 +121,21 @@ def pipePicture(case, name, points, L, D, title, **style):
     plt.close(fig)
 
 
+def lastHalfTimes(setDir):
+    """The sampled time directories of a set, in the run's last half."""
+    if not os.path.isdir(setDir):
+        return []
+    times = sorted((d for d in os.listdir(setDir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+    return [t for t in times if float(t) >= 0.5 * float(times[-1])] if times else []
+
+
 def meanGradient(run, L):
     """dp/dx on the centre line (least squares over the middle 80 %),
     averaged over the sampled times of the run's last half (both codes'
     pressures ring acoustically or numerically from step to step)."""
     pdir = os.path.join(run, "postProcessing", "pressure")
-    if not os.path.isdir(pdir):
-        return float("nan")
-    times = sorted(os.listdir(pdir), key=float)
-    tEnd = float(times[-1])
     grads = []
-    for tp in times:
-        if float(tp) < 0.5 * tEnd:
-            continue
+    for tp in lastHalfTimes(pdir):
         d = np.loadtxt(os.path.join(pdir, tp, "centreline_p.xy"))
         mid = (d[:, 0] > 0.1 * L) & (d[:, 0] < 0.9 * L)
         grads.append(np.polyfit(d[mid, 0], d[mid, 1], 1)[0])
@@ -149,16 +151,8 @@ def velocityStations(run):
     `stations` sets (x<mm>_U.xy, both codes), averaged over the sampled
     times of the run's last half: {mm: (y, mean U_x)}."""
     sdir = os.path.join(run, "postProcessing", "stations")
-    if not os.path.isdir(sdir):
-        return {}
-    times = sorted((d for d in os.listdir(sdir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
-    if not times:
-        return {}
-    tEnd = float(times[-1])
     sums, counts = {}, {}
-    for tp in times:
-        if float(tp) < 0.5 * tEnd:
-            continue
+    for tp in lastHalfTimes(sdir):
         for f in glob.glob(os.path.join(sdir, tp, "x*_U.xy")):
             mm = int(re.match(r"x(\d+)_U\.xy", os.path.basename(f)).group(1))
             d = np.loadtxt(f)
