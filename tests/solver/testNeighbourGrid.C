@@ -131,3 +131,103 @@ TEST(NeighbourGrid, anIdentityOrderNeedsNoIndexArray)
         EXPECT_EQ(a, b);
     }
 }
+
+namespace
+{
+
+struct Visit
+{
+    int j;
+    Vector rij;
+    double r2;
+};
+
+std::vector<Visit> visits(const NeighbourGrid& g, int i, const std::vector<Vector>& x, double radius)
+{
+    std::vector<Visit> v;
+    g.forEachNeighbour(i, x[static_cast<std::size_t>(i)], x.data(), radius,
+                       [&](int j, const Vector& rij, double r2) { v.push_back({j, rij, r2}); });
+    return v;
+}
+
+// A grid with a neighbour list filled for listRadius walks the same pairs
+// in the same order with bit-identical r_ij as the cells alone, for the
+// list's radius and smaller ones, and for particles whose neighbours
+// overflow the capacity (they go back to the cells).
+void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, double listRadius, int capacity,
+                            unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    PeriodicBox box;
+    box.periodic = periodic;
+    box.min = Vector(0, 0, 0);
+    box.max = Vector(1, 0.8, dims == 3 ? 0.6 : 0);
+    std::vector<Vector> x;
+    for (int i = 0; i < n; ++i)
+    {
+        x.emplace_back(u(rng) * box.max.x, u(rng) * box.max.y, dims == 3 ? u(rng) * box.max.z : 0);
+    }
+    CellList cells;
+    cells.build(x, listRadius, box, dims);
+    const NeighbourGrid plain = cells.view();
+    std::vector<unsigned> entries(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(n), ~0u);
+    std::vector<int> count(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+    {
+        count[static_cast<std::size_t>(i)] = plain.fillNeighbourList(i, x[static_cast<std::size_t>(i)], x.data(),
+                                                                     listRadius, entries.data(), capacity, n);
+    }
+    NeighbourGrid listed = plain;
+    listed.list.entries = entries.data();
+    listed.list.count = count.data();
+    listed.list.capacity = capacity;
+    listed.list.stride = n;
+    listed.list.radius = listRadius;
+    int overflowed = 0, viaList = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        overflowed += count[static_cast<std::size_t>(i)] > capacity;
+        viaList += listed.list.covers(i, listRadius);
+        for (double radius : {listRadius, 0.7 * listRadius})
+        {
+            const std::vector<Visit> a = visits(plain, i, x, radius);
+            const std::vector<Visit> b = visits(listed, i, x, radius);
+            ASSERT_EQ(a.size(), b.size()) << "particle " << i << ", radius " << radius;
+            for (std::size_t k = 0; k < a.size(); ++k)
+            {
+                EXPECT_EQ(a[k].j, b[k].j);
+                EXPECT_EQ(a[k].r2, b[k].r2);
+                for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].rij[c], b[k].rij[c]);
+            }
+        }
+        EXPECT_EQ(count[static_cast<std::size_t>(i)], static_cast<int>(visits(plain, i, x, listRadius).size()));
+    }
+    // Both paths are exercised: most particles through the list, some not.
+    EXPECT_GT(viaList, n / 2);
+    EXPECT_GT(overflowed, 0);
+    // A radius beyond the list's goes through the cells.
+    EXPECT_FALSE(listed.list.covers(0, 1.01 * listRadius));
+}
+
+} // namespace
+
+TEST(NeighbourList, walksAsTheCells2DOpen)
+{
+    expectListWalksAsCells(2, {{false, false, false}}, 600, 0.09, 24, 11);
+}
+
+TEST(NeighbourList, walksAsTheCells2DPeriodicXY)
+{
+    expectListWalksAsCells(2, {{true, true, false}}, 600, 0.09, 24, 12);
+}
+
+TEST(NeighbourList, walksAsTheCells3DPeriodicAll)
+{
+    expectListWalksAsCells(3, {{true, true, true}}, 1500, 0.15, 52, 13);
+}
+
+TEST(NeighbourList, walksAsTheCells3DPeriodicXOnly)
+{
+    expectListWalksAsCells(3, {{true, false, false}}, 1500, 0.15, 52, 14);
+}

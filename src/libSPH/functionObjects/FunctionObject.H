@@ -57,7 +57,7 @@ struct RunState
     // Open boundaries: the cumulative mass through each zone's plane (null
     // without any) and which zones are inlets.
     const std::vector<double>* openBoundaryMass = nullptr;
-    std::vector<bool> openBoundaryIsInlet;
+    std::vector<bool> openBoundaryIsInlet{};
     // The solver's log, for what a function object reports (null: std::cout).
     std::ostream* log = nullptr;
 };

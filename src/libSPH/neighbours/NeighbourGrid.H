@@ -47,6 +47,27 @@ struct PeriodicBox
     }
 };
 
+// An optional neighbour list beside the cells (the GPU backend's): for
+// particle i, count[i] entries entries[k * stride + i], k < count[i], each
+// a particle index with its periodic image code in the top bits, in the
+// order the cell walk visits them, for the positions and radius the list
+// was filled with. Read through the list, a warp runs the pair body once
+// per listed neighbour instead of once per candidate any of its threads
+// has in range (doc/cuda.md, "Neighbour lists").
+struct NeighbourList
+{
+    static constexpr int indexBits = 26;  // particles per list: < 2^26
+    static constexpr unsigned indexMask = (1u << indexBits) - 1;
+
+    const unsigned* entries = nullptr;
+    const int* count = nullptr;
+    int capacity = 0;     // entries per particle
+    long stride = 0;      // the particle count
+    double radius = 0;    // the radius the list was filled with
+
+    SPH_HD bool covers(int i, double r) const { return entries && r <= radius && count[i] <= capacity; }
+};
+
 struct NeighbourGrid
 {
     int n[3] = {1, 1, 1};
@@ -56,6 +77,7 @@ struct NeighbourGrid
     int dims = 3;
     const int* cellStart = nullptr;  // nCells + 1 entries
     const int* sorted = nullptr;     // particle of sorted slot k; nullptr: the identity
+    NeighbourList list;              // empty: every walk goes through the cells
 
     SPH_HD int cellCoordinate(double xa, int a) const
     {
@@ -71,11 +93,69 @@ struct NeighbourGrid
     // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
     // rij = x_i - x_j with the periodic image offset applied. x[j] gives
     // the position of j (a Vector array or an accessor of packed particles).
+    // Through the list where it covers i and the radius (same pairs, same
+    // order, same arithmetic), else through the cells.
     template<class Positions, class F>
     SPH_HD void forEachNeighbour(int i, const Vector& xi, const Positions& x, double radius, F&& f) const
     {
-        const int c[3] = {cellCoordinate(xi.x, 0), cellCoordinate(xi.y, 1), cellCoordinate(xi.z, 2)};
         const double r2max = radius * radius;
+        if (list.covers(i, radius))
+        {
+            const int count = list.count[i];
+            const Vector L = box.length();
+            for (int k = 0; k < count; ++k)
+            {
+                const unsigned e = list.entries[k * list.stride + i];
+                const int j = static_cast<int>(e & NeighbourList::indexMask);
+                const unsigned image = e >> NeighbourList::indexBits;
+                const Vector shift(imageShift(image, 0, L.x), imageShift(image, 1, L.y), imageShift(image, 2, L.z));
+                const Vector rij = xi - (x[j] + shift);
+                const double r2 = magSqr(rij);
+                if (r2 < r2max)
+                {
+                    f(j, rij, r2);
+                }
+            }
+            return;
+        }
+        walkCells(i, xi, x, r2max, [&](int j, const Vector& rij, double r2, unsigned) { f(j, rij, r2); });
+    }
+
+    // Fills particle i's row of a list for the given radius through the
+    // cells: writes up to capacity entries, returns the full count (a count
+    // above the capacity sends i's walks back to the cells).
+    template<class Positions>
+    SPH_HD int fillNeighbourList(int i, const Vector& xi, const Positions& x, double radius, unsigned* entries,
+                                 int capacity, long stride) const
+    {
+        int count = 0;
+        walkCells(i, xi, x, radius * radius, [&](int j, const Vector&, double, unsigned image) {
+            if (count < capacity)
+            {
+                entries[count * stride + i] = static_cast<unsigned>(j) | (image << NeighbourList::indexBits);
+            }
+            ++count;
+        });
+        return count;
+    }
+
+private:
+    // Two bits per axis of the image code: 0 none, 1 the image at -L, 2 at +L.
+    static SPH_HD unsigned imageCode(int axis, double shift)
+    {
+        return shift == 0 ? 0u : (shift < 0 ? 1u : 2u) << (2 * axis);
+    }
+    static SPH_HD double imageShift(unsigned image, int axis, double L)
+    {
+        const unsigned c = (image >> (2 * axis)) & 3u;
+        return c == 0 ? 0.0 : (c == 1 ? -L : L);
+    }
+
+    // The cell walk: g(j, rij, r2, image) for every j != i with r2 < r2max.
+    template<class Positions, class G>
+    SPH_HD void walkCells(int i, const Vector& xi, const Positions& x, double r2max, G&& g) const
+    {
+        const int c[3] = {cellCoordinate(xi.x, 0), cellCoordinate(xi.y, 1), cellCoordinate(xi.z, 2)};
         const Vector L = box.length();
         const int dz = dims == 3 ? 1 : 0;
         for (int oz = -dz; oz <= dz; ++oz)
@@ -98,6 +178,7 @@ struct NeighbourGrid
                     sy = cy < 0 ? -L.y : L.y;
                     cy = cy < 0 ? cy + n[1] : cy - n[1];
                 }
+                const unsigned imageYZ = imageCode(1, sy) | imageCode(2, sz);
                 // The three cells along x of a row that does not wrap are
                 // contiguous in cell order: one range, as DualSPHysics walks them.
                 const int row = (cz * n[1] + cy) * n[0];
@@ -105,7 +186,8 @@ struct NeighbourGrid
                 if (!box.periodic[0] || (x0 >= 0 && x1 < n[0]))
                 {
                     const int lo = x0 < 0 ? 0 : x0, hi = x1 >= n[0] ? n[0] - 1 : x1;
-                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max, f);
+                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), imageYZ,
+                               r2max, g);
                     continue;
                 }
                 for (int ox = -1; ox <= 1; ++ox)
@@ -117,17 +199,17 @@ struct NeighbourGrid
                         sx = cx < 0 ? -L.x : L.x;
                         cx = cx < 0 ? cx + n[0] : cx - n[0];
                     }
-                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz), r2max, f);
+                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz),
+                               imageYZ | imageCode(0, sx), r2max, g);
                 }
             }
         }
     }
 
-private:
     // The image of a cell beyond the period: its particles sit at x_j + shift.
-    template<class Positions, class F>
+    template<class Positions, class G>
     SPH_HD void visitRange(int i, const Vector& xi, const Positions& x, int begin, int end, const Vector& shift,
-                           double r2max, F& f) const
+                           unsigned image, double r2max, G& g) const
     {
         for (int k = begin; k < end; ++k)
         {
@@ -140,7 +222,7 @@ private:
             const double r2 = magSqr(rij);
             if (r2 < r2max)
             {
-                f(j, rij, r2);
+                g(j, rij, r2, image);
             }
         }
     }

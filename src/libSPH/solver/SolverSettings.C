@@ -136,6 +136,7 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
         "verletCorrectorInterval", 40, [](const int& n) { return n > 0; }, "a positive number of steps");
     s.features.momentum = choose<MomentumChoice>(schemes, "momentum", {"standard", "multiphase"}, "standard");
     s.features.precision = choose<PrecisionChoice>(schemes, "precision", {"double", "float"}, "double");
+    s.neighbourList = schemes.getOrDefault<bool>("neighbourList", true);
 
     const Dictionary& visc = schemes.subDict("viscosity");
     const std::string vtype = visc.getChoice("type", {"artificial", "laminar"});
@@ -270,6 +271,8 @@ void SolverSettings::print(std::ostream& os) const
        << "    boundary          " << boundaryName(features.boundary) << '\n'
        << "    precision         " << precisionName(features.precision)
        << (features.precision == PrecisionChoice::floatPrecision ? " (pair terms; state and positions in double)" : "")
+       << '\n'
+       << "    neighbourList     " << (neighbourList ? "yes (the CUDA backend's pair loops walk lists)" : "no")
        << '\n'
        << "    shifting          ";
     if (shifting)

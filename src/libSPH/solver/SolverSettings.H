@@ -28,6 +28,10 @@ struct SolverSettings
     double densityDiffusionDelta = 0;
     double artificialAlpha = 0;
 
+    // The CUDA backend's pair loops walk per-particle neighbour lists filled
+    // from the cells at each build (doc/cuda.md); the OpenMP loops walk the cells.
+    bool neighbourList = true;
+
     // The multiphase model's particle-distribution terms (paper 2.2.3-2.2.4)
     bool shifting = false;
     ShiftingCoefficients shiftingCoeffs;

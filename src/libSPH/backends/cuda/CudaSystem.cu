@@ -51,6 +51,16 @@ __global__ void cellKeysKernel(NeighbourGrid grid, const Vector* x, int n, unsig
     }
 }
 
+__global__ void neighbourListKernel(NeighbourGrid grid, const Vector* x, int n, double radius, unsigned* entries,
+                                    int capacity, int* count)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        count[i] = grid.fillNeighbourList(i, x[i], x, radius, entries, capacity, n);
+    }
+}
+
 template<class T>
 __global__ void gatherKernel(const T* src, const int* order, int n, T* dst)
 {
@@ -275,6 +285,12 @@ struct ValueOf
     __host__ __device__ double operator()(int i) const { return v[i]; }
 };
 
+struct CountOf
+{
+    const int* v;
+    __host__ __device__ int operator()(int i) const { return v[i]; }
+};
+
 struct Max
 {
     __host__ __device__ double operator()(double a, double b) const { return a > b ? a : b; }
@@ -392,7 +408,16 @@ public:
     ParticleFields fieldsForWrite() const override;
     const RateEvaluator& evaluator() const override { return *hostEvaluator_; }
     std::size_t size() const override { return n_; }
-    std::string backendName() const override { return backendName_; }
+    std::string backendName() const override
+    {
+        if (!listsOn_)
+        {
+            return backendName_ + ", pair loops over the cells"
+                + (settings_.neighbourList ? " (neighbour lists did not fit the card's memory)" : "");
+        }
+        return backendName_ + ", pair loops over neighbour lists"
+            + (listCapacity_ > 0 ? " (" + std::to_string(listCapacity_) + " entries a particle)" : "");
+    }
     std::string timingReport() const override;
     const OpenBoundaryCounts* openBoundaryCounts() const override
     {
@@ -409,6 +434,8 @@ private:
     void updateBuffers(double t);
     double searchRadius() const { return searchRadiusFor(settings_, hostEvaluator_->support(), hMax_); }
     void buildCells(const Vector* x, double radius, bool reorder);
+    void buildNeighbourList(const Vector* x);
+    int largestNeighbourCount() const;
     void reorder(const int* order);
     void evaluate(const Vector* x, const Vector* u, double* rho);
     StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
@@ -457,6 +484,12 @@ private:
     DeviceArray<Vector> gatherVector_;
     DeviceArray<double> gatherScalar_;
     DeviceArray<int> gatherInt_;
+    // neighbour lists (NeighbourGrid.H): capacity entries per particle
+    DeviceArray<unsigned> listEntries_;
+    DeviceArray<int> listCount_;
+    int listCapacity_ = 0;
+    long listBuilds_ = 0;
+    bool listsOn_ = false;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
     DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_;
@@ -484,6 +517,7 @@ CudaSystem::CudaSystem(ParticleFields fields, const SolverSettings& settings)
     std::ostringstream name;
     name << "CUDA, " << prop.name << " (compute capability " << prop.major << '.' << prop.minor << ", "
          << prop.totalGlobalMem / (1024 * 1024) << " MiB), kernels compiled for " << evaluator_->key().name();
+    listsOn_ = settings_.neighbourList;
     backendName_ = name.str();
 
     if (!open_.empty())
@@ -616,11 +650,77 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
     {
         reorder(sorted_.data());
         grid_.sorted = nullptr;  // the particles are in cell order now
+        x = x_.data();           // the reordered positions (reorder is only asked for x_)
     }
     else
     {
         grid_.sorted = sorted_.data();
     }
+    buildNeighbourList(x);
+}
+
+// The list's capacity follows the largest count: measured at the first
+// build (and after the particle count changed) and every
+// listCheckInterval builds (one host synchronisation each), grown by a
+// quarter when exceeded; meanwhile a particle with more neighbours than
+// the capacity walks the cells, so a full list costs time, never a pair.
+void CudaSystem::buildNeighbourList(const Vector* x)
+{
+    constexpr long listCheckInterval = 64;
+    grid_.list = NeighbourList();
+    if (!listsOn_ || n_ > NeighbourList::indexMask)
+    {
+        return;
+    }
+    listCount_.resize(n_);
+    auto fill = [&](int capacity) {
+        neighbourListKernel<<<blocks(n_), block>>>(grid_, x, ni_, cellRadius_, listEntries_.data(), capacity,
+                                                   listCount_.data());
+        cudaCheck(cudaGetLastError(), "neighbour list kernel");
+    };
+    auto publish = [&] {
+        grid_.list = NeighbourList{listEntries_.data(), listCount_.data(), listCapacity_, ni_, cellRadius_};
+    };
+    const std::size_t capacityNow = static_cast<std::size_t>(listCapacity_);
+    if (listCapacity_ > 0 && listEntries_.size() >= capacityNow * n_)
+    {
+        fill(listCapacity_);
+        if (++listBuilds_ % listCheckInterval != 0 || largestNeighbourCount() <= listCapacity_)
+        {
+            publish();
+            return;
+        }
+    }
+    else
+    {
+        fill(0);  // counts only
+    }
+    const int largest = largestNeighbourCount();
+    const std::size_t capacity = static_cast<std::size_t>(largest + largest / 4 + 4);
+    const std::size_t entries = capacity * (n_ + n_ / 8);  // room for open boundaries' new particles
+    std::size_t freeBytes = 0, totalBytes = 0;
+    cudaCheck(cudaMemGetInfo(&freeBytes, &totalBytes), "cudaMemGetInfo");
+    if (entries * sizeof(unsigned) > listEntries_.size() * sizeof(unsigned) + freeBytes / 2)
+    {
+        // Lists this long would take half the card's free memory: the cells alone.
+        listsOn_ = false;
+        listEntries_.resize(0);
+        return;
+    }
+    if (listEntries_.size() < capacity * n_)
+    {
+        listEntries_.resize(0);
+        listEntries_.resize(entries);
+    }
+    listCapacity_ = static_cast<int>(capacity);
+    fill(listCapacity_);
+    publish();
+}
+
+int CudaSystem::largestNeighbourCount() const
+{
+    return thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                    thrust::counting_iterator<int>(ni_), CountOf{listCount_.data()}, 0, Max());
 }
 
 void CudaSystem::reorder(const int* order)
