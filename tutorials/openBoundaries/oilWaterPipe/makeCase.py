@@ -556,6 +556,8 @@ surfaceTension  %s
 // branch from above, both with eq. 29; the outlet (x = L) holds the
 // pressure level at the pipe's centre plus each phase's hydrostatic
 // pressure, its velocity extrapolated from the fluid.
+transferInterval %d;   // caseParameters
+
 water
 {
     type        inlet;
@@ -594,7 +596,7 @@ outlet
     hydrostatic yes;
     p           "%s";
 }
-""" % (vec((0, D / 2)), g(D), geo.layersAxis, prof(vWater, rWater), pWater, g(rampTime),
+""" % (int(par["transferInterval"]), vec((0, D / 2)), g(D), geo.layersAxis, prof(vWater, rWater), pWater, g(rampTime),
        vec(geo.oilOrigin), g(D), geo.layersDiagonal, prof(vOil, rOil), g(s2), prof(vOil, rOil), g(s2), pOil,
        g(rampTime), vec((L, D / 2)), g(D), geo.layersAxis, g(p0), pWater), meta)
 
