@@ -704,12 +704,12 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     {
         // Lists this long would take half the card's free memory: the cells alone.
         listsOn_ = false;
-        listEntries_.resize(0);
+        listEntries_.deallocate();
         return;
     }
     if (listEntries_.size() < capacity * n_)
     {
-        listEntries_.resize(0);
+        listEntries_.deallocate();  // not kept: no copy of the old lists beside the new
         listEntries_.resize(entries);
     }
     listCapacity_ = static_cast<int>(capacity);

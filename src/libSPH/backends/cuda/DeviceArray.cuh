@@ -24,25 +24,43 @@ class DeviceArray
 public:
     DeviceArray() = default;
     explicit DeviceArray(std::size_t n) { resize(n); }
-    ~DeviceArray() { release(); }
+    ~DeviceArray() { deallocate(); }
     DeviceArray(const DeviceArray&) = delete;
     DeviceArray& operator=(const DeviceArray&) = delete;
-    DeviceArray(DeviceArray&& o) noexcept : p_(o.p_), n_(o.n_) { o.p_ = nullptr; o.n_ = 0; }
+    DeviceArray(DeviceArray&& o) noexcept : p_(o.p_), n_(o.n_), capacity_(o.capacity_)
+    {
+        o.p_ = nullptr;
+        o.n_ = 0;
+        o.capacity_ = 0;
+    }
 
-    // Contents are not kept.
+    // Contents are not kept. The buffer only grows (with an eighth of
+    // headroom after the first allocation): open boundaries change the
+    // particle count every few transfers, and a cudaFree synchronises the
+    // device.
     void resize(std::size_t n)
     {
-        if (n == n_)
+        if (n > capacity_)
         {
-            return;
-        }
-        release();
-        if (n > 0)
-        {
-            cudaCheck(cudaMalloc(reinterpret_cast<void**>(&p_), n * sizeof(T)),
-                      ("allocating " + std::to_string(n * sizeof(T)) + " bytes").c_str());
+            const std::size_t capacity = capacity_ == 0 ? n : n + n / 8;
+            deallocate();
+            cudaCheck(cudaMalloc(reinterpret_cast<void**>(&p_), capacity * sizeof(T)),
+                      ("allocating " + std::to_string(capacity * sizeof(T)) + " bytes").c_str());
+            capacity_ = capacity;
         }
         n_ = n;
+    }
+
+    // Gives the memory back (size 0).
+    void deallocate()
+    {
+        if (p_)
+        {
+            cudaFree(p_);
+        }
+        p_ = nullptr;
+        n_ = 0;
+        capacity_ = 0;
     }
 
     void upload(const T* host, std::size_t n)
@@ -60,6 +78,7 @@ public:
     {
         std::swap(p_, o.p_);
         std::swap(n_, o.n_);
+        std::swap(capacity_, o.capacity_);
     }
 
     T* data() { return p_; }
@@ -67,18 +86,9 @@ public:
     std::size_t size() const { return n_; }
 
 private:
-    void release()
-    {
-        if (p_)
-        {
-            cudaFree(p_);
-        }
-        p_ = nullptr;
-        n_ = 0;
-    }
-
     T* p_ = nullptr;
     std::size_t n_ = 0;
+    std::size_t capacity_ = 0;
 };
 
 } // namespace sph
