@@ -206,6 +206,31 @@ void OpenBoundaryTransfer::prepare(ParticleFields& f) const
 
 void OpenBoundaryTransfer::transfer(ParticleFields& f)
 {
+    apply(plan(f.position, f.kind, f.mass), f);
+}
+
+void OpenBoundaryTransfer::apply(const OpenBoundaryPlan& plan, ParticleFields& f)
+{
+    if (plan.reorders)
+    {
+        f.select(plan.order);
+        for (std::size_t k = plan.firstSpawn; k < plan.order.size(); ++k)
+        {
+            f.position[k] += plan.shift[k - plan.firstSpawn];
+        }
+    }
+    if (plan.kindsChange)
+    {
+        f.kind = plan.kind;
+    }
+}
+
+OpenBoundaryPlan OpenBoundaryTransfer::plan(const std::vector<Vector>& position, const std::vector<int>& kindIn,
+                                            const std::vector<double>& mass)
+{
+    OpenBoundaryPlan plan;
+    plan.kind = kindIn;
+    std::vector<int>& kindOf = plan.kind;
     const int inletKind = static_cast<int>(ParticleKind::inlet);
     const int outletKind = static_cast<int>(ParticleKind::outlet);
     const int fluidKind = static_cast<int>(ParticleKind::fluid);
@@ -225,24 +250,24 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
         return -1;
     };
 
-    const std::size_t n = f.size();
-    std::vector<int> order;
+    const std::size_t n = position.size();
+    std::vector<int>& order = plan.order;
     order.reserve(n + n / 8);
     std::vector<std::pair<int, int>> spawns;  // (source particle, zone)
     for (std::size_t s = 0; s < n; ++s)
     {
-        const Vector& x = f.position[s];
-        const int kind = f.kind[s];
+        const Vector& x = position[s];
+        const int kind = kindOf[s];
         bool keep = true;
         if (kind == inletKind)
         {
             const int z = zoneNear(x, OpenBoundaryType::inlet);
             if (z < 0 || zones_[static_cast<std::size_t>(z)].distance(x) <= 0)
             {
-                f.kind[s] = fluidKind;
+                kindOf[s] = fluidKind;
                 if (z >= 0)
                 {
-                    totals_.massCrossed[static_cast<std::size_t>(z)] += f.mass[s];
+                    totals_.massCrossed[static_cast<std::size_t>(z)] += mass[s];
                     spawns.emplace_back(static_cast<int>(s), z);
                 }
             }
@@ -259,8 +284,8 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
                 }
                 if (zone.type == OpenBoundaryType::outlet)
                 {
-                    f.kind[s] = outletKind;
-                    totals_.massCrossed[static_cast<std::size_t>(z)] += f.mass[s];
+                    kindOf[s] = outletKind;
+                    totals_.massCrossed[static_cast<std::size_t>(z)] += mass[s];
                 }
                 else if (d > 0.5 * zone.depth)
                 {
@@ -269,7 +294,7 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
                     // nearest fluid row of a diagonal inlet sits 0.35 dp
                     // from its plane), stay fluid and are pushed back.
                     keep = false;
-                    totals_.massCrossed[static_cast<std::size_t>(z)] -= f.mass[s];
+                    totals_.massCrossed[static_cast<std::size_t>(z)] -= mass[s];
                     ++totals_.removed[static_cast<std::size_t>(z)];
                 }
                 break;
@@ -289,8 +314,8 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
             }
             else if (d <= 0)
             {
-                f.kind[s] = fluidKind;  // came back into the domain
-                totals_.massCrossed[static_cast<std::size_t>(z)] -= f.mass[s];
+                kindOf[s] = fluidKind;  // came back into the domain
+                totals_.massCrossed[static_cast<std::size_t>(z)] -= mass[s];
             }
         }
         if (keep)
@@ -298,23 +323,29 @@ void OpenBoundaryTransfer::transfer(ParticleFields& f)
             order.push_back(static_cast<int>(s));
         }
     }
+    plan.kindsChange = kindOf != kindIn;
     if (spawns.empty() && order.size() == n)
     {
-        return;
+        return plan;
     }
-    for (const auto& sp : spawns)
+    plan.reorders = true;
+    plan.kindsChange = true;
+    plan.firstSpawn = order.size();
+    std::vector<int> kindAfter(order.size() + spawns.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
     {
-        order.push_back(sp.first);
+        kindAfter[k] = kindOf[static_cast<std::size_t>(order[k])];
     }
-    f.select(order);
-    const std::size_t first = order.size() - spawns.size();
     for (std::size_t k = 0; k < spawns.size(); ++k)
     {
         const OpenBoundaryZone& zone = zones_[static_cast<std::size_t>(spawns[k].second)];
-        f.position[first + k] += zone.depth * zone.normal;
-        f.kind[first + k] = inletKind;
+        order.push_back(spawns[k].first);
+        kindAfter[plan.firstSpawn + k] = inletKind;
+        plan.shift.push_back(zone.depth * zone.normal);
         ++totals_.created[static_cast<std::size_t>(spawns[k].second)];
     }
+    plan.kind = std::move(kindAfter);
+    return plan;
 }
 
 } // namespace sph

@@ -48,6 +48,21 @@ struct OpenBoundaryCounts
     std::vector<long> created, removed;
 };
 
+// What a transfer does to the particles, worked out from positions, kinds
+// and masses alone (so that the GPU backend fetches only those): after it,
+// particle k is a copy of particle order[k] with kind kind[k]; the copies
+// from firstSpawn on are the new inlet particles, moved by shift[k -
+// firstSpawn]. reorders: false when order is the identity (kinds only).
+struct OpenBoundaryPlan
+{
+    std::vector<int> order;
+    std::vector<int> kind;
+    std::size_t firstSpawn = 0;
+    std::vector<Vector> shift;
+    bool reorders = false;
+    bool kindsChange = false;
+};
+
 class OpenBoundaryTransfer
 {
 public:
@@ -66,6 +81,12 @@ public:
     // the buffer's far end are removed, as is fluid pushed back into an
     // inlet buffer. The cumulative counts grow by what this call did.
     void transfer(ParticleFields& f);
+
+    // The same in two parts: what to do (the counts grow here), and doing
+    // it to a set of fields.
+    OpenBoundaryPlan plan(const std::vector<Vector>& position, const std::vector<int>& kind,
+                          const std::vector<double>& mass);
+    static void apply(const OpenBoundaryPlan& plan, ParticleFields& f);
 
     const OpenBoundaryCounts& totals() const { return totals_; }
 

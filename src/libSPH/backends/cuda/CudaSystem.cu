@@ -61,6 +61,15 @@ __global__ void neighbourListKernel(NeighbourGrid grid, const Vector* x, int n, 
     }
 }
 
+__global__ void shiftKernel(Vector* x, const Vector* shift, int n)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        x[i] += shift[i];
+    }
+}
+
 template<class T>
 __global__ void gatherKernel(const T* src, const int* order, int n, T* dst)
 {
@@ -430,6 +439,8 @@ private:
     void upload(ParticleFields fields);
     // Open boundaries: the transfer at the planes, on the host copy.
     void transferOpenBoundaries();
+    // The per-step arrays for the current particle count.
+    void resizeScratch();
     // Open boundaries: the buffer particles' rho and u from the fluid.
     void updateBuffers(double t);
     double searchRadius() const { return searchRadiusFor(settings_, hostEvaluator_->support(), hMax_); }
@@ -477,6 +488,8 @@ private:
     DeviceArray<OpenBoundaryZone> zones_;
     DeviceArray<int> zoneOf_;
     DeviceArray<Vector> uInlet_;
+    DeviceArray<int> transferOrder_;
+    DeviceArray<Vector> transferShift_;
     // neighbour search
     DeviceArray<unsigned> keys_, keysSorted_;
     DeviceArray<int> index_, sorted_, cellStart_;
@@ -564,6 +577,14 @@ void CudaSystem::upload(ParticleFields fields)
     pressureAtStart_ = fields.p;
     extraScalars_ = fields.extraScalars;
     extraVectors_ = fields.extraVectors;
+    resizeScratch();
+    host_ = std::move(fields);
+    hostCurrent_ = false;
+    cellsMatchPositions_ = false;
+}
+
+void CudaSystem::resizeScratch()
+{
     for (auto* a : {&p_, &c_, &arho_, &sigma_, &rhoHalf_, &rhoNew_, &gatherScalar_})
     {
         a->resize(n_);
@@ -577,16 +598,68 @@ void CudaSystem::upload(ParticleFields fields)
     index_.resize(n_);
     sorted_.resize(n_);
     gatherInt_.resize(n_);
-    host_ = std::move(fields);
-    hostCurrent_ = false;
-    cellsMatchPositions_ = false;
 }
 
+// The plan (OpenBoundaries.H) is made on the host from positions, kinds and
+// masses, the only fields that cross; the GPU applies it: every
+// per-particle array gathered through the plan's order (order_ goes along,
+// so the host-side data indexed by it stays valid), the new inlet
+// particles moved one buffer depth back, the kinds replaced.
 void CudaSystem::transferOpenBoundaries()
 {
-    ParticleFields f = fields();
-    open_.transfer(f);
-    upload(std::move(f));
+    std::vector<Vector> x(n_);
+    std::vector<int> kind(n_);
+    std::vector<double> m(n_);
+    x_.download(x.data());
+    kind_.download(kind.data());
+    m_.download(m.data());
+    const OpenBoundaryPlan plan = open_.plan(x, kind, m);
+    if (plan.reorders)
+    {
+        const std::size_t n = plan.order.size();
+        transferOrder_.upload(plan.order.data(), n);
+        const int* order = transferOrder_.data();
+        const int ni = static_cast<int>(n);
+        auto gather = [&](auto& a, auto& scratch) {
+            if (a.size() == n_)
+            {
+                scratch.resize(n);
+                gatherKernel<<<blocks(n), block>>>(a.data(), order, ni, scratch.data());
+                a.swap(scratch);
+            }
+        };
+        for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_, &uInlet_})
+        {
+            gather(*a, gatherVector_);
+        }
+        for (DeviceArray<double>* a : {&rho_, &m_, &h_, &rhoPrev_})
+        {
+            gather(*a, gatherScalar_);
+        }
+        for (DeviceArray<int>* a : {&phase_, &order_})
+        {
+            gather(*a, gatherInt_);
+        }
+        cudaCheck(cudaGetLastError(), "open boundary transfer: gathering the particles");
+        const std::size_t spawned = n - plan.firstSpawn;
+        if (spawned > 0)
+        {
+            transferShift_.upload(plan.shift.data(), spawned);
+            shiftKernel<<<blocks(spawned), block>>>(x_.data() + plan.firstSpawn, transferShift_.data(),
+                                                    static_cast<int>(spawned));
+            cudaCheck(cudaGetLastError(), "open boundary transfer: moving the new inlet particles");
+        }
+        n_ = n;
+        ni_ = ni;
+        resizeScratch();
+        host_.select(plan.order);  // sizes only: the host copy is refreshed when asked for
+    }
+    if (plan.kindsChange)
+    {
+        kind_.upload(plan.kind.data(), n_);
+    }
+    hostCurrent_ = false;
+    cellsMatchPositions_ = false;
 }
 
 void CudaSystem::updateBuffers(double t)
