@@ -37,11 +37,11 @@ Vector nearestImage(Vector r, const PeriodicBox& box)
     return r;
 }
 
-void expectSameAsBruteForce(int dims, std::array<bool, 3> periodic, int n, double radius, unsigned seed)
+// n particles at random in a 1 x 0.8 (x 0.6) box with these periodic axes.
+std::vector<Vector> randomParticles(int dims, std::array<bool, 3> periodic, int n, unsigned seed, PeriodicBox& box)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
-    PeriodicBox box;
     box.periodic = periodic;
     box.min = Vector(0, 0, 0);
     box.max = Vector(1, 0.8, dims == 3 ? 0.6 : 0);
@@ -50,6 +50,13 @@ void expectSameAsBruteForce(int dims, std::array<bool, 3> periodic, int n, doubl
     {
         x.emplace_back(u(rng) * box.max.x, u(rng) * box.max.y, dims == 3 ? u(rng) * box.max.z : 0);
     }
+    return x;
+}
+
+void expectSameAsBruteForce(int dims, std::array<bool, 3> periodic, int n, double radius, unsigned seed)
+{
+    PeriodicBox box;
+    const std::vector<Vector> x = randomParticles(dims, periodic, n, seed, box);
     CellList cells;
     cells.build(x, radius, box, dims);
     for (int i = 0; i < n; ++i)
@@ -157,17 +164,8 @@ std::vector<Visit> visits(const NeighbourGrid& g, int i, const std::vector<Vecto
 void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, double listRadius, int capacity,
                             unsigned seed)
 {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0, 1);
     PeriodicBox box;
-    box.periodic = periodic;
-    box.min = Vector(0, 0, 0);
-    box.max = Vector(1, 0.8, dims == 3 ? 0.6 : 0);
-    std::vector<Vector> x;
-    for (int i = 0; i < n; ++i)
-    {
-        x.emplace_back(u(rng) * box.max.x, u(rng) * box.max.y, dims == 3 ? u(rng) * box.max.z : 0);
-    }
+    const std::vector<Vector> x = randomParticles(dims, periodic, n, seed, box);
     CellList cells;
     cells.build(x, listRadius, box, dims);
     const NeighbourGrid plain = cells.view();
