@@ -10,6 +10,11 @@
       |v2 - v1|) = 2 pi / sigma: the measured onset time is 2 pi over the
       measured rate; tPeak, the time of the mode's largest amplitude (the
       rolled-up vortices), is given beside it;
+    - the layer's measured vorticity thickness d (dU over the largest
+      gradient of the x-averaged u_x) at the written times inside the fit
+      window, and the linear rate of a broken-line layer of that thickness
+      with the run's densities (shearLayerTheory.py): how much of the
+      shortfall against the vortex sheet the layer's thickness explains;
     - interface quality at the last time (../analysis/interfaceQuality.py)
       and the mixing-layer width (heavy particles' highest minus light
       particles' lowest, isolated ones left out);
@@ -19,7 +24,8 @@ particles_dp<mm>_t<T>.png (standard beside multiphase).
 
 Usage: kelvinHelmholtz.py [--no-plot] [--check] caseDir runDir...
 --check exits 1 unless every run ended and its mode grew at least twofold
-(what the coarse test resolution, dp 10 mm, k h = 0.5, still shows)."""
+(what the coarse test resolution, dp 10 mm, k h = 0.5, still shows), or
+when shearLayerTheory's limits (vortex sheet, Rayleigh) fail."""
 import argparse
 import math
 import os
@@ -29,6 +35,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import interfaceQuality  # noqa: E402
+import shearLayerTheory  # noqa: E402
 import sphFields  # noqa: E402
 
 LAMBDA = 1.0 / 6
@@ -53,6 +60,34 @@ def modeSeries(run):
         out.append((t, a))
     out.sort()
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+
+
+def vorticityThickness(run, name, dp):
+    """dU / max |d<u_x>/dy| of the x-averaged u_x of the fluid, binned by dp
+    across |y| < 0.08 m; None where the time has no velocity field."""
+    d = os.path.join(run, name)
+    if not os.path.isfile(os.path.join(d, "U")):
+        return None
+    x = sphFields.readField(os.path.join(d, "position"))
+    u = sphFields.readField(os.path.join(d, "U"))
+    fluid = sphFields.readField(os.path.join(d, "kind")) == 0
+    edges = np.arange(-0.08, 0.08 + 1e-12, dp)
+    idx = np.digitize(x[fluid, 1], edges) - 1
+    ok = (idx >= 0) & (idx < len(edges) - 1)
+    count = np.bincount(idx[ok], None, len(edges) - 1)
+    mean = np.bincount(idx[ok], u[fluid, 0][ok], len(edges) - 1) / np.maximum(count, 1)
+    return DV / np.abs(np.gradient(mean, 0.5 * (edges[1:] + edges[:-1]))).max()
+
+
+def layerThickness(run, dp, window):
+    """The mean vorticity thickness over the written times inside the fit
+    window, and those times."""
+    times = [(t, n) for t, n in sphFields.timeDirs(run) if window[0] <= t <= window[1]]
+    found = [(t, vorticityThickness(run, n, dp)) for t, n in times]
+    found = [(t, d) for t, d in found if d is not None]
+    if not found:
+        return float("nan"), []
+    return float(np.mean([d for _, d in found])), [t for t, _ in found]
 
 
 def fitGrowth(t, a):
@@ -98,6 +133,8 @@ def main():
         series[run] = (dp, model, t, a, sigma, window)
         for ti, ai in zip(t, a):
             growthRows.append({"run": name, "t": "%.5f" % ti, "vyModeAmplitude": "%.6g" % ai})
+        thickness, thicknessTimes = layerThickness(run, dp, window) if sigma == sigma else (float("nan"), [])
+        sigmaLayer = shearLayerTheory.growthRate(K, DV, thickness, r1, r2) if thickness == thickness else float("nan")
         times = sphFields.timeDirs(run)
         x, phase, _ = sphFields.fluidState(run, times[-1][1])
         heavy = sphFields.phaseNames(os.path.join(run, times[-1][1], "phase")).index("heavy")
@@ -111,6 +148,8 @@ def main():
                "sigmaError": "%.4f" % (sigma / sigmaTheory - 1), "fitFrom": window[0], "fitTo": window[1],
                "onsetMeasured": "%.4f" % (2 * math.pi / sigma) if sigma > 0 else "",
                "onsetEq28": "%.4f" % tauEq28,
+               "layerThickness": "%.5f" % thickness, "thicknessTimes": " ".join("%g" % t for t in thicknessTimes),
+               "sigmaLayerTheory": "%.3f" % sigmaLayer, "sigmaLayerError": "%.4f" % (sigma / sigmaLayer - 1),
                "tPeak": "%.4f" % t[int(np.argmax(a))] if len(a) else "",
                "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
                "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
@@ -119,6 +158,7 @@ def main():
                "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else ""}
         rows.append(row)
         if args.check:
+            failures += shearLayerTheory.selfCheck() if run == args.runs[0] else []
             if not log["ended"]:
                 failures.append("%s did not reach its end time" % run)
             if len(a) == 0 or a.max() < 2 * a.min():
