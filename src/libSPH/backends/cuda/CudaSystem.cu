@@ -652,7 +652,7 @@ void CudaSystem::transferOpenBoundaries()
         n_ = n;
         ni_ = ni;
         resizeScratch();
-        host_.select(plan.order);  // sizes only: the host copy is refreshed when asked for
+        host_.resize(n);  // sizes only: fields() refreshes the host copy when asked for
     }
     if (plan.kindsChange)
     {
