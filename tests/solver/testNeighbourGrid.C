@@ -206,6 +206,14 @@ void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, doubl
     EXPECT_GT(overflowed, 0);
     // A radius beyond the list's goes through the cells.
     EXPECT_FALSE(listed.list.covers(0, 1.01 * listRadius));
+    // So does a point of no particle (i = -1: the open boundaries' mirror
+    // points), with the neighbours of that point, not of any particle.
+    const Vector point = 0.5 * (x[0] + x[1]);
+    std::vector<int> a, b;
+    plain.forEachNeighbour(-1, point, x.data(), listRadius, [&](int j, const Vector&, double) { a.push_back(j); });
+    listed.forEachNeighbour(-1, point, x.data(), listRadius, [&](int j, const Vector&, double) { b.push_back(j); });
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b);
 }
 
 } // namespace

@@ -65,7 +65,8 @@ struct NeighbourList
     long stride = 0;      // the particle count
     double radius = 0;    // the radius the list was filled with
 
-    SPH_HD bool covers(int i, double r) const { return entries && r <= radius && count[i] <= capacity; }
+    // i < 0: a point that is no particle (a mirror point): never listed.
+    SPH_HD bool covers(int i, double r) const { return entries && i >= 0 && r <= radius && count[i] <= capacity; }
 };
 
 struct NeighbourGrid
@@ -94,7 +95,8 @@ struct NeighbourGrid
     // rij = x_i - x_j with the periodic image offset applied. x[j] gives
     // the position of j (a Vector array or an accessor of packed particles).
     // Through the list where it covers i and the radius (same pairs, same
-    // order, same arithmetic), else through the cells.
+    // order, same arithmetic), else through the cells. i < 0: xi is a point
+    // of no particle (the list holds particle i's neighbours: the cells).
     template<class Positions, class F>
     SPH_HD void forEachNeighbour(int i, const Vector& xi, const Positions& x, double radius, F&& f) const
     {
