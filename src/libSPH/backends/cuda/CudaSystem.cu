@@ -437,7 +437,7 @@ private:
     // The particles into GPU memory (at the start, and after particles were
     // created and removed at the open boundaries).
     void upload(ParticleFields fields);
-    // Open boundaries: the transfer at the planes, on the host copy.
+    // Open boundaries: the transfer at the planes (planned on the host, applied here).
     void transferOpenBoundaries();
     // The per-step arrays for the current particle count.
     void resizeScratch();
@@ -447,7 +447,7 @@ private:
     void buildCells(const Vector* x, double radius, bool reorder);
     void buildNeighbourList(const Vector* x);
     int largestNeighbourCount() const;
-    void reorder(const int* order);
+    void reorder(const int* order, std::size_t count);
     void evaluate(const Vector* x, const Vector* u, double* rho);
     StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     void updateSmoothingLength();
@@ -618,29 +618,7 @@ void CudaSystem::transferOpenBoundaries()
     {
         const std::size_t n = plan.order.size();
         transferOrder_.upload(plan.order.data(), n);
-        const int* order = transferOrder_.data();
-        const int ni = static_cast<int>(n);
-        auto gather = [&](auto& a, auto& scratch) {
-            if (a.size() == n_)
-            {
-                scratch.resize(n);
-                gatherKernel<<<blocks(n), block>>>(a.data(), order, ni, scratch.data());
-                a.swap(scratch);
-            }
-        };
-        for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_, &uInlet_})
-        {
-            gather(*a, gatherVector_);
-        }
-        for (DeviceArray<double>* a : {&rho_, &m_, &h_, &rhoPrev_})
-        {
-            gather(*a, gatherScalar_);
-        }
-        for (DeviceArray<int>* a : {&phase_, &order_})
-        {
-            gather(*a, gatherInt_);
-        }
-        cudaCheck(cudaGetLastError(), "open boundary transfer: gathering the particles");
+        reorder(transferOrder_.data(), n);
         const std::size_t spawned = n - plan.firstSpawn;
         if (spawned > 0)
         {
@@ -650,7 +628,7 @@ void CudaSystem::transferOpenBoundaries()
             cudaCheck(cudaGetLastError(), "open boundary transfer: moving the new inlet particles");
         }
         n_ = n;
-        ni_ = ni;
+        ni_ = static_cast<int>(n);
         resizeScratch();
         host_.resize(n);  // sizes only: fields() refreshes the host copy when asked for
     }
@@ -721,7 +699,7 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
     grid_.cellStart = cellStart_.data();
     if (reorderParticles)
     {
-        reorder(sorted_.data());
+        reorder(sorted_.data(), n_);
         grid_.sorted = nullptr;  // the particles are in cell order now
         x = x_.data();           // the reordered positions (reorder is only asked for x_)
     }
@@ -796,28 +774,32 @@ int CudaSystem::largestNeighbourCount() const
                                     thrust::counting_iterator<int>(ni_), CountOf{listCount_.data()}, 0, Max());
 }
 
-void CudaSystem::reorder(const int* order)
+// Every per-particle array: particle k becomes a copy of particle
+// order[k], k < count (the cell sort: a permutation; an open-boundary
+// transfer: kept particles and copies). The per-step scratch is not
+// resized here.
+void CudaSystem::reorder(const int* order, std::size_t count)
 {
+    const int nk = static_cast<int>(count);
+    auto gather = [&](auto& a, auto& scratch) {
+        if (a.size() == n_)  // uPrev_, rhoPrev_, uInlet_ are empty where unused
+        {
+            scratch.resize(count);
+            gatherKernel<<<blocks(count), block>>>(a.data(), order, nk, scratch.data());
+            a.swap(scratch);
+        }
+    };
     for (DeviceArray<Vector>* a : {&x_, &u_, &uPrev_, &uInlet_})
     {
-        if (a->size() == n_)
-        {
-            gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherVector_.data());
-            a->swap(gatherVector_);
-        }
+        gather(*a, gatherVector_);
     }
     for (DeviceArray<double>* a : {&rho_, &m_, &h_, &rhoPrev_})
     {
-        if (a->size() == n_)
-        {
-            gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherScalar_.data());
-            a->swap(gatherScalar_);
-        }
+        gather(*a, gatherScalar_);
     }
     for (DeviceArray<int>* a : {&phase_, &kind_, &order_})
     {
-        gatherKernel<<<blocks(n_), block>>>(a->data(), order, ni_, gatherInt_.data());
-        a->swap(gatherInt_);
+        gather(*a, gatherInt_);
     }
     cudaCheck(cudaGetLastError(), "reordering the particles");
 }
