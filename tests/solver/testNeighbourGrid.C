@@ -169,7 +169,7 @@ void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, doubl
     CellList cells;
     cells.build(x, listRadius, box, dims);
     const NeighbourGrid plain = cells.view();
-    std::vector<unsigned> entries(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(n), ~0u);
+    std::vector<int> entries(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(n), -1);
     std::vector<int> count(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
     {
@@ -216,7 +216,82 @@ void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, doubl
     EXPECT_EQ(a, b);
 }
 
+// A list filled at positions x0 with radius R serves positions x1 that
+// moved by at most d (wrapped into the periodic box, so that some pairs
+// change image) for the radius R - 2 d: the same pairs, in their own
+// order, with bit-identical r_ij, as cells built at x1.
+void expectListServesMovedParticles(int dims, std::array<bool, 3> periodic, int n, double listRadius, unsigned seed)
+{
+    PeriodicBox box;
+    const std::vector<Vector> x0 = randomParticles(dims, periodic, n, seed, box);
+    std::mt19937 rng(seed + 100);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double d = 0.15 * listRadius / std::sqrt(static_cast<double>(dims));  // per axis: |move| <= 0.15 R
+    std::vector<Vector> x1(x0.size());
+    int wrapped = 0;
+    for (std::size_t i = 0; i < x0.size(); ++i)
+    {
+        const Vector moved(x0[i].x + d * u(rng), x0[i].y + d * u(rng), dims == 3 ? x0[i].z + d * u(rng) : 0);
+        x1[i] = box.wrap(moved);
+        wrapped += mag(x1[i] - moved) > 0.5;
+    }
+    const double radius = (1 - 2 * 0.15) * listRadius;
+    CellList old;
+    old.build(x0, listRadius, box, dims);
+    const int capacity = 4 * n;  // no overflow: an overflowing list does not serve moved particles
+    std::vector<int> entries(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(n), -1);
+    std::vector<int> count(static_cast<std::size_t>(n));
+    NeighbourGrid listed = old.view();
+    for (int i = 0; i < n; ++i)
+    {
+        count[static_cast<std::size_t>(i)] = listed.fillNeighbourList(i, x0[static_cast<std::size_t>(i)], x0.data(),
+                                                                      listRadius, entries.data(), capacity, n);
+    }
+    listed.list = NeighbourList{entries.data(), count.data(), capacity, n, listRadius};
+    CellList fresh;
+    fresh.build(x1, radius, box, dims);
+    const NeighbourGrid cells = fresh.view();
+    auto byJ = [](const Visit& a, const Visit& b) { return a.j < b.j; };
+    long pairs = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        ASSERT_TRUE(listed.list.covers(i, radius));
+        std::vector<Visit> a = visits(cells, i, x1, radius);
+        std::vector<Visit> b = visits(listed, i, x1, radius);
+        std::sort(a.begin(), a.end(), byJ);
+        std::sort(b.begin(), b.end(), byJ);
+        ASSERT_EQ(a.size(), b.size()) << "particle " << i;
+        for (std::size_t k = 0; k < a.size(); ++k)
+        {
+            EXPECT_EQ(a[k].j, b[k].j);
+            EXPECT_EQ(a[k].r2, b[k].r2);
+            for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].rij[c], b[k].rij[c]);
+        }
+        pairs += static_cast<long>(a.size());
+    }
+    EXPECT_GT(pairs, 5L * n);
+    if (box.any())
+    {
+        EXPECT_GT(wrapped, 0);  // the image changes are exercised
+    }
+}
+
 } // namespace
+
+TEST(NeighbourList, servesMovedParticles2DOpen)
+{
+    expectListServesMovedParticles(2, {{false, false, false}}, 600, 0.12, 21);
+}
+
+TEST(NeighbourList, servesMovedParticles2DPeriodicXY)
+{
+    expectListServesMovedParticles(2, {{true, true, false}}, 600, 0.12, 22);
+}
+
+TEST(NeighbourList, servesMovedParticles3DPeriodicAll)
+{
+    expectListServesMovedParticles(3, {{true, true, true}}, 1500, 0.18, 23);
+}
 
 TEST(NeighbourList, walksAsTheCells2DOpen)
 {

@@ -49,17 +49,17 @@ struct PeriodicBox
 
 // An optional neighbour list beside the cells (the GPU backend's): for
 // particle i, count[i] entries entries[k * stride + i], k < count[i], each
-// a particle index with its periodic image code in the top bits, in the
-// order the cell walk visits them, for the positions and radius the list
-// was filled with. Read through the list, a warp runs the pair body once
+// a particle index, in the order the cell walk visits them, for the
+// positions and radius the list was filled with. The periodic image of a
+// listed pair is the nearest one (found again at each walk), so that the
+// list still serves after the particles have moved (and wrapped) by less
+// than half the radius's slack: one list serves both evaluations of a
+// symplectic step. Read through the list, a warp runs the pair body once
 // per listed neighbour instead of once per candidate any of its threads
 // has in range (doc/cuda.md, "Neighbour lists").
 struct NeighbourList
 {
-    static constexpr int indexBits = 26;  // particles per list: < 2^26
-    static constexpr unsigned indexMask = (1u << indexBits) - 1;
-
-    const unsigned* entries = nullptr;
+    const int* entries = nullptr;
     const int* count = nullptr;
     int capacity = 0;     // entries per particle
     long stride = 0;      // the particle count
@@ -107,11 +107,11 @@ struct NeighbourGrid
             const Vector L = box.length();
             for (int k = 0; k < count; ++k)
             {
-                const unsigned e = list.entries[k * list.stride + i];
-                const int j = static_cast<int>(e & NeighbourList::indexMask);
-                const unsigned image = e >> NeighbourList::indexBits;
-                const Vector shift(imageShift(image, 0, L.x), imageShift(image, 1, L.y), imageShift(image, 2, L.z));
-                const Vector rij = xi - (x[j] + shift);
+                const int j = list.entries[k * list.stride + i];
+                const Vector& xj = x[j];
+                const Vector shift(nearestImage(xi.x - xj.x, 0, L.x), nearestImage(xi.y - xj.y, 1, L.y),
+                                   nearestImage(xi.z - xj.z, 2, L.z));
+                const Vector rij = xi - (xj + shift);
                 const double r2 = magSqr(rij);
                 if (r2 < r2max)
                 {
@@ -120,21 +120,21 @@ struct NeighbourGrid
             }
             return;
         }
-        walkCells(i, xi, x, r2max, [&](int j, const Vector& rij, double r2, unsigned) { f(j, rij, r2); });
+        walkCells(i, xi, x, r2max, f);
     }
 
     // Fills particle i's row of a list for the given radius through the
     // cells: writes up to capacity entries, returns the full count (a count
     // above the capacity sends i's walks back to the cells).
     template<class Positions>
-    SPH_HD int fillNeighbourList(int i, const Vector& xi, const Positions& x, double radius, unsigned* entries,
+    SPH_HD int fillNeighbourList(int i, const Vector& xi, const Positions& x, double radius, int* entries,
                                  int capacity, long stride) const
     {
         int count = 0;
-        walkCells(i, xi, x, radius * radius, [&](int j, const Vector&, double, unsigned image) {
+        walkCells(i, xi, x, radius * radius, [&](int j, const Vector&, double) {
             if (count < capacity)
             {
-                entries[count * stride + i] = static_cast<unsigned>(j) | (image << NeighbourList::indexBits);
+                entries[count * stride + i] = j;
             }
             ++count;
         });
@@ -142,18 +142,18 @@ struct NeighbourGrid
     }
 
 private:
-    // Two bits per axis of the image code: 0 none, 1 the image at -L, 2 at +L.
-    static SPH_HD unsigned imageCode(int axis, double shift)
+    // The offset of the image of j nearest to i along an axis (d = x_i - x_j):
+    // the one the cell walk applies to a pair within a third of the period.
+    SPH_HD double nearestImage(double d, int axis, double L) const
     {
-        return shift == 0 ? 0u : (shift < 0 ? 1u : 2u) << (2 * axis);
-    }
-    static SPH_HD double imageShift(unsigned image, int axis, double L)
-    {
-        const unsigned c = (image >> (2 * axis)) & 3u;
-        return c == 0 ? 0.0 : (c == 1 ? -L : L);
+        if (!box.periodic[axis])
+        {
+            return 0.0;
+        }
+        return d > 0.5 * L ? L : (d < -0.5 * L ? -L : 0.0);
     }
 
-    // The cell walk: g(j, rij, r2, image) for every j != i with r2 < r2max.
+    // The cell walk: g(j, rij, r2) for every j != i with r2 < r2max.
     template<class Positions, class G>
     SPH_HD void walkCells(int i, const Vector& xi, const Positions& x, double r2max, G&& g) const
     {
@@ -180,7 +180,6 @@ private:
                     sy = cy < 0 ? -L.y : L.y;
                     cy = cy < 0 ? cy + n[1] : cy - n[1];
                 }
-                const unsigned imageYZ = imageCode(1, sy) | imageCode(2, sz);
                 // The three cells along x of a row that does not wrap are
                 // contiguous in cell order: one range, as DualSPHysics walks them.
                 const int row = (cz * n[1] + cy) * n[0];
@@ -188,8 +187,7 @@ private:
                 if (!box.periodic[0] || (x0 >= 0 && x1 < n[0]))
                 {
                     const int lo = x0 < 0 ? 0 : x0, hi = x1 >= n[0] ? n[0] - 1 : x1;
-                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), imageYZ,
-                               r2max, g);
+                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max, g);
                     continue;
                 }
                 for (int ox = -1; ox <= 1; ++ox)
@@ -201,8 +199,8 @@ private:
                         sx = cx < 0 ? -L.x : L.x;
                         cx = cx < 0 ? cx + n[0] : cx - n[0];
                     }
-                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz),
-                               imageYZ | imageCode(0, sx), r2max, g);
+                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz), r2max,
+                               g);
                 }
             }
         }
@@ -211,7 +209,7 @@ private:
     // The image of a cell beyond the period: its particles sit at x_j + shift.
     template<class Positions, class G>
     SPH_HD void visitRange(int i, const Vector& xi, const Positions& x, int begin, int end, const Vector& shift,
-                           unsigned image, double r2max, G& g) const
+                           double r2max, G& g) const
     {
         for (int k = begin; k < end; ++k)
         {
@@ -224,7 +222,7 @@ private:
             const double r2 = magSqr(rij);
             if (r2 < r2max)
             {
-                g(j, rij, r2, image);
+                g(j, rij, r2);
             }
         }
     }

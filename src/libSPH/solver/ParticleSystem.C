@@ -158,7 +158,8 @@ const char* verletPreviousDensityName() { return verletPrevRho; }
 
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax)
 {
-    return settings.variableSmoothingLength ? 1.05 * support * std::max(hMax, settings.h0) : support * hMax;
+    const double h = settings.variableSmoothingLength ? std::max(hMax, settings.h0) : hMax;
+    return searchRadiusSlack * support * h;
 }
 
 double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,

@@ -51,7 +51,7 @@ __global__ void cellKeysKernel(NeighbourGrid grid, const Vector* x, int n, unsig
     }
 }
 
-__global__ void neighbourListKernel(NeighbourGrid grid, const Vector* x, int n, double radius, unsigned* entries,
+__global__ void neighbourListKernel(NeighbourGrid grid, const Vector* x, int n, double radius, int* entries,
                                     int capacity, int* count)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -300,6 +300,45 @@ struct CountOf
     __host__ __device__ int operator()(int i) const { return v[i]; }
 };
 
+// How far the particles moved since their lists were filled (to the
+// nearest periodic image, squared) and the longest list: whether the
+// lists still serve.
+struct ListDrift
+{
+    double displacement2;
+    int count;
+};
+
+struct DriftOf
+{
+    const Vector* listed;
+    const Vector* x;
+    const int* count;
+    PeriodicBox box;
+    __host__ __device__ ListDrift operator()(int i) const
+    {
+        Vector d = x[i] - listed[i];
+        const Vector L = box.length();
+        for (int a = 0; a < 3; ++a)
+        {
+            if (box.periodic[a])
+            {
+                d[a] = d[a] > 0.5 * L[a] ? d[a] - L[a] : (d[a] < -0.5 * L[a] ? d[a] + L[a] : d[a]);
+            }
+        }
+        return ListDrift{magSqr(d), count[i]};
+    }
+};
+
+struct DriftMax
+{
+    __host__ __device__ ListDrift operator()(const ListDrift& a, const ListDrift& b) const
+    {
+        return ListDrift{a.displacement2 > b.displacement2 ? a.displacement2 : b.displacement2,
+                         a.count > b.count ? a.count : b.count};
+    }
+};
+
 struct Max
 {
     __host__ __device__ double operator()(double a, double b) const { return a > b ? a : b; }
@@ -446,6 +485,7 @@ private:
     double searchRadius() const { return searchRadiusFor(settings_, hostEvaluator_->support(), hMax_); }
     void buildCells(const Vector* x, double radius, bool reorder);
     void buildNeighbourList(const Vector* x);
+    bool listServes(const Vector* x);
     int largestNeighbourCount() const;
     void reorder(const int* order, std::size_t count);
     void evaluate(const Vector* x, const Vector* u, double* rho);
@@ -498,10 +538,12 @@ private:
     DeviceArray<double> gatherScalar_;
     DeviceArray<int> gatherInt_;
     // neighbour lists (NeighbourGrid.H): capacity entries per particle
-    DeviceArray<unsigned> listEntries_;
+    DeviceArray<int> listEntries_;
     DeviceArray<int> listCount_;
+    const Vector* listPositions_ = nullptr;  // the positions the lists were filled at
     int listCapacity_ = 0;
     long listBuilds_ = 0;
+    bool listRecount_ = false;  // a list overflowed: count again at the next fill
     bool listsOn_ = false;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
@@ -719,7 +761,8 @@ void CudaSystem::buildNeighbourList(const Vector* x)
 {
     constexpr long listCheckInterval = 64;
     grid_.list = NeighbourList();
-    if (!listsOn_ || n_ > NeighbourList::indexMask)
+    listPositions_ = nullptr;
+    if (!listsOn_)
     {
         return;
     }
@@ -731,12 +774,15 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     };
     auto publish = [&] {
         grid_.list = NeighbourList{listEntries_.data(), listCount_.data(), listCapacity_, ni_, cellRadius_};
+        listPositions_ = x;
     };
     const std::size_t capacityNow = static_cast<std::size_t>(listCapacity_);
     if (listCapacity_ > 0 && listEntries_.size() >= capacityNow * n_)
     {
         fill(listCapacity_);
-        if (++listBuilds_ % listCheckInterval != 0 || largestNeighbourCount() <= listCapacity_)
+        const bool recount = ++listBuilds_ % listCheckInterval == 0 || listRecount_;
+        listRecount_ = false;
+        if (!recount || largestNeighbourCount() <= listCapacity_)
         {
             publish();
             return;
@@ -751,7 +797,7 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     const std::size_t entries = capacity * (n_ + n_ / 8);  // room for open boundaries' new particles
     std::size_t freeBytes = 0, totalBytes = 0;
     cudaCheck(cudaMemGetInfo(&freeBytes, &totalBytes), "cudaMemGetInfo");
-    if (entries * sizeof(unsigned) > listEntries_.size() * sizeof(unsigned) + freeBytes / 2)
+    if (entries * sizeof(int) > listEntries_.size() * sizeof(int) + freeBytes / 2)
     {
         // Lists this long would take half the card's free memory: the cells alone.
         listsOn_ = false;
@@ -766,6 +812,31 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     listCapacity_ = static_cast<int>(capacity);
     fill(listCapacity_);
     publish();
+}
+
+// Whether the lists filled at the step's start serve positions x (the half
+// step): every pair within the support at x was within the lists' radius
+// where they were filled if no particle moved by more than half the
+// slack, and no list overflowed (an overflowing particle walks cells that
+// were built for the old positions). One reduction and one number back
+// to the host, against a second sort and fill.
+bool CudaSystem::listServes(const Vector* x)
+{
+    if (!grid_.list.entries || !listPositions_ || listPositions_ == x)
+    {
+        return false;
+    }
+    const ListDrift d = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+                                                 thrust::counting_iterator<int>(ni_),
+                                                 DriftOf{listPositions_, x, listCount_.data(), settings_.periodic},
+                                                 ListDrift{0, 0}, DriftMax());
+    if (d.count > listCapacity_)
+    {
+        listRecount_ = true;
+        return false;
+    }
+    const double needed = hostEvaluator_->support() * hMax_ + 2 * std::sqrt(d.displacement2);
+    return needed < grid_.list.radius * (1 - 1e-12);
 }
 
 int CudaSystem::largestNeighbourCount() const
@@ -825,7 +896,10 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
 {
     if (!(cellsMatchPositions_ && x == x_.data()))
     {
-        buildCells(x, searchRadius(), false);
+        if (!listServes(x))
+        {
+            buildCells(x, searchRadius(), false);
+        }
         timer_->mark(PhaseTimer::neighbours);
     }
     cellsMatchPositions_ = false;
