@@ -159,7 +159,18 @@ const char* verletPreviousDensityName() { return verletPrevRho; }
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax)
 {
     const double h = settings.variableSmoothingLength ? std::max(hMax, settings.h0) : hMax;
-    return searchRadiusSlack * support * h;
+    double radius = searchRadiusSlack * support * h;
+    // A period of fewer than three slack radii keeps what slack it can: the
+    // cells need three per period, the support is what must fit.
+    const PeriodicBox& box = settings.periodic;
+    for (int a = 0; a < settings.dimensions; ++a)
+    {
+        if (box.periodic[a])
+        {
+            radius = std::min(radius, std::max(support * h, (1 - 1e-12) * (box.max[a] - box.min[a]) / 3));
+        }
+    }
+    return radius;
 }
 
 double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,
