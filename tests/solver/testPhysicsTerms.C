@@ -193,5 +193,7 @@ TEST(CellList, tooShortAPeriodIsRefused)
     box.periodic = {{true, false, false}};
     box.max = Vector(0.5, 1, 0);
     CellList cells;
-    EXPECT_ANY_THROW(cells.build({Vector(0.1, 0.1, 0)}, 0.2, box, 2));
+    // five half-radius cells per period: 2.5 radii
+    EXPECT_ANY_THROW(cells.build({Vector(0.1, 0.1, 0)}, 0.21, box, 2));
+    EXPECT_NO_THROW(cells.build({Vector(0.1, 0.1, 0)}, 0.19, box, 2));
 }

@@ -8,7 +8,7 @@
 namespace sph
 {
 
-void CellList::build(const std::vector<Vector>& x, double cellSize, const PeriodicBox& box, int dimensions)
+void CellList::build(const std::vector<Vector>& x, double radius, const PeriodicBox& box, int dimensions)
 {
     Vector lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0);
     Vector hi(-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 0);
@@ -39,7 +39,7 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     {
         lo = hi = Vector();
     }
-    grid_ = geometry(lo, hi, cellSize, box, dimensions);
+    grid_ = geometry(lo, hi, radius, box, dimensions);
     const std::size_t nCells = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1])
         * static_cast<std::size_t>(grid_.n[2]);
     // Counting sort by cell: stable, so equal states give equal orders.
@@ -66,9 +66,11 @@ void CellList::build(const std::vector<Vector>& x, double cellSize, const Period
     }
 }
 
-NeighbourGrid CellList::geometry(Vector lo, Vector hi, double cellSize, const PeriodicBox& box, int dimensions)
+NeighbourGrid CellList::geometry(Vector lo, Vector hi, double radius, const PeriodicBox& box, int dimensions)
 {
     NeighbourGrid g;
+    constexpr int perRadius = NeighbourGrid::cellsPerRadius;
+    const double cellSize = radius / perRadius;
     g.box = box;
     g.dims = dimensions;
     for (int a = 0; a < 3; ++a)
@@ -83,10 +85,10 @@ NeighbourGrid CellList::geometry(Vector lo, Vector hi, double cellSize, const Pe
         {
             const double L = box.max[a] - box.min[a];
             g.n[a] = static_cast<int>(std::floor(L / cellSize));
-            if (g.n[a] < 3)
+            if (g.n[a] < 2 * perRadius + 1)
             {
-                throw FatalError("The periodic length " + formatScalar(L) + " holds fewer than 3 kernel supports ("
-                                 + formatScalar(cellSize) + "): a particle would meet its own image");
+                throw FatalError("The periodic length " + formatScalar(L) + " is shorter than 2.5 search radii ("
+                                 + formatScalar(radius) + "): a particle would meet its own image");
             }
             g.size[a] = L / g.n[a];
             g.origin[a] = box.min[a];

@@ -1,6 +1,6 @@
 #pragma once
-// Cell-linked list for the neighbour search: cells of at least the kernel
-// support, particles sorted by cell (counting sort, stable), cell ranges.
+// Cell-linked list for the neighbour search: cells of half the search
+// radius, particles sorted by cell (counting sort, stable), cell ranges.
 // Periodic directions wrap over whole cells and hand the image offset to the
 // caller, so no particle is copied.
 #include "NeighbourGrid.H"
@@ -16,9 +16,10 @@ namespace sph
 class CellList
 {
 public:
-    // Builds the cells for these positions; cellSize >= support radius.
-    // Throws FatalError when a periodic length holds fewer than 3 cells.
-    void build(const std::vector<Vector>& x, double cellSize, const PeriodicBox& box, int dimensions);
+    // Builds the cells for these positions and a search radius >= the
+    // support. Throws FatalError when a periodic length is shorter than
+    // 2.5 radii (five cells: each a distinct image in a walk).
+    void build(const std::vector<Vector>& x, double radius, const PeriodicBox& box, int dimensions);
 
     // Particles in cell order: sorted()[k] is a particle index.
     const std::vector<int>& sorted() const { return sorted_; }
@@ -48,7 +49,7 @@ public:
     }
 
     // The grid geometry (cell counts, sizes, origin) these positions need.
-    static NeighbourGrid geometry(Vector lo, Vector hi, double cellSize, const PeriodicBox& box, int dimensions);
+    static NeighbourGrid geometry(Vector lo, Vector hi, double radius, const PeriodicBox& box, int dimensions);
 
 private:
     NeighbourGrid grid_;

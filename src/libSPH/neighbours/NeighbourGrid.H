@@ -71,6 +71,10 @@ struct NeighbourList
 
 struct NeighbourGrid
 {
+    // Cells are half the search radius wide (CellList::geometry): a walk
+    // spans two cells each way, and prunes the ones out of reach.
+    static constexpr int cellsPerRadius = 2;
+
     int n[3] = {1, 1, 1};
     double size[3] = {1, 1, 1};
     Vector origin;
@@ -153,16 +157,43 @@ private:
         return d > 0.5 * L ? L : (d < -0.5 * L ? -L : 0.0);
     }
 
-    // The cell walk: g(j, rij, r2) for every j != i with r2 < r2max.
+    static SPH_HD double square(double v) { return v * v; }
+
+    // The distance along axis a from xa to the slab of (unwrapped) cell k:
+    // the smallest |x_a - x_j,a| any particle of that cell (or of its
+    // periodic image) can have.
+    SPH_HD double slabDistance(double xa, int k, int a) const
+    {
+        const double lo = origin[a] + k * size[a], hi = lo + size[a];
+        return xa < lo ? lo - xa : (xa > hi ? xa - hi : 0.0);
+    }
+
+    // Whether no particle of a cell at these slab distances can be within
+    // the radius. The margin keeps a candidate whose rounding puts it a
+    // hair outside its cell: the pruned walk visits exactly the pairs of
+    // the full one.
+    static SPH_HD bool outOfReach(double d2, double r2max) { return d2 > r2max * (1 + 1e-9); }
+
+    // The cell walk: g(j, rij, r2) for every j != i with r2 < r2max, over
+    // the cells within cellsPerRadius of i's along each axis, leaving out
+    // the rows (and the cells at a row's ends) that lie farther from x_i
+    // than the radius: about the ball grown by a cell instead of the cube
+    // of twice the radius (3-D: 11 against 31 radius^3 of candidates).
     template<class Positions, class G>
     SPH_HD void walkCells(int i, const Vector& xi, const Positions& x, double r2max, G&& g) const
     {
+        constexpr int reach = cellsPerRadius;
         const int c[3] = {cellCoordinate(xi.x, 0), cellCoordinate(xi.y, 1), cellCoordinate(xi.z, 2)};
         const Vector L = box.length();
-        const int dz = dims == 3 ? 1 : 0;
-        for (int oz = -dz; oz <= dz; ++oz)
+        const int rz = dims == 3 ? reach : 0;
+        for (int oz = -rz; oz <= rz; ++oz)
         {
             int cz = c[2] + oz;
+            const double dz = dims == 3 ? slabDistance(xi.z, cz, 2) : 0.0;
+            if (outOfReach(dz * dz, r2max))
+            {
+                continue;
+            }
             double sz = 0;
             if (cz < 0 || cz >= n[2])
             {
@@ -170,9 +201,15 @@ private:
                 sz = cz < 0 ? -L.z : L.z;
                 cz = cz < 0 ? cz + n[2] : cz - n[2];
             }
-            for (int oy = -1; oy <= 1; ++oy)
+            for (int oy = -reach; oy <= reach; ++oy)
             {
                 int cy = c[1] + oy;
+                const double dy = slabDistance(xi.y, cy, 1);
+                const double d2 = dy * dy + dz * dz;
+                if (outOfReach(d2, r2max))
+                {
+                    continue;
+                }
                 double sy = 0;
                 if (cy < 0 || cy >= n[1])
                 {
@@ -180,26 +217,32 @@ private:
                     sy = cy < 0 ? -L.y : L.y;
                     cy = cy < 0 ? cy + n[1] : cy - n[1];
                 }
-                // The three cells along x of a row that does not wrap are
+                int x0 = c[0] - reach, x1 = c[0] + reach;
+                while (x0 < c[0] && outOfReach(square(slabDistance(xi.x, x0, 0)) + d2, r2max)) ++x0;
+                while (x1 > c[0] && outOfReach(square(slabDistance(xi.x, x1, 0)) + d2, r2max)) --x1;
+                // The cells along x of a row that does not wrap are
                 // contiguous in cell order: one range, as DualSPHysics walks them.
                 const int row = (cz * n[1] + cy) * n[0];
-                const int x0 = c[0] - 1, x1 = c[0] + 1;
                 if (!box.periodic[0] || (x0 >= 0 && x1 < n[0]))
                 {
                     const int lo = x0 < 0 ? 0 : x0, hi = x1 >= n[0] ? n[0] - 1 : x1;
-                    visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max, g);
+                    if (lo <= hi)
+                    {
+                        visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max,
+                                   g);
+                    }
                     continue;
                 }
-                for (int ox = -1; ox <= 1; ++ox)
+                for (int cx = x0; cx <= x1; ++cx)
                 {
-                    int cx = c[0] + ox;
+                    int wx = cx;
                     double sx = 0;
-                    if (cx < 0 || cx >= n[0])
+                    if (wx < 0 || wx >= n[0])
                     {
-                        sx = cx < 0 ? -L.x : L.x;
-                        cx = cx < 0 ? cx + n[0] : cx - n[0];
+                        sx = wx < 0 ? -L.x : L.x;
+                        wx = wx < 0 ? wx + n[0] : wx - n[0];
                     }
-                    visitRange(i, xi, x, cellStart[row + cx], cellStart[row + cx + 1], Vector(sx, sy, sz), r2max,
+                    visitRange(i, xi, x, cellStart[row + wx], cellStart[row + wx + 1], Vector(sx, sy, sz), r2max,
                                g);
                 }
             }

@@ -160,14 +160,15 @@ double searchRadiusFor(const SolverSettings& settings, double support, double hM
 {
     const double h = settings.variableSmoothingLength ? std::max(hMax, settings.h0) : hMax;
     double radius = searchRadiusSlack * support * h;
-    // A period of fewer than three slack radii keeps what slack it can: the
-    // cells need three per period, the support is what must fit.
+    // A period of fewer than 2.5 slack radii keeps what slack it can: the
+    // walk needs five half-radius cells per period, the support is what
+    // must fit.
     const PeriodicBox& box = settings.periodic;
     for (int a = 0; a < settings.dimensions; ++a)
     {
         if (box.periodic[a])
         {
-            radius = std::min(radius, std::max(support * h, (1 - 1e-12) * (box.max[a] - box.min[a]) / 3));
+            radius = std::min(radius, std::max(support * h, (1 - 1e-12) * (box.max[a] - box.min[a]) / 2.5));
         }
     }
     return radius;

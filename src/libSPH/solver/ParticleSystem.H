@@ -91,7 +91,7 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
 // less than 2.5 % of the support in half a step), and under h_var it
 // spares a second cell build in most steps. Both backends use the same
 // radius, so that they sort the particles alike (doc/cuda.md). A period
-// shorter than three slack radii takes the slack down to a third of it.
+// shorter than 2.5 slack radii takes the slack down to 0.4 of it.
 constexpr double searchRadiusSlack = 1.05;
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax);
 
