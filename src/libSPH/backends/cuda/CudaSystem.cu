@@ -544,6 +544,7 @@ private:
     int listCapacity_ = 0;
     long listBuilds_ = 0;
     bool listRecount_ = false;  // a list overflowed: count again at the next fill
+    long listFills_ = 0, listReuses_ = 0;  // for the log
     bool listsOn_ = false;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
@@ -775,6 +776,7 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     auto publish = [&] {
         grid_.list = NeighbourList{listEntries_.data(), listCount_.data(), listCapacity_, ni_, cellRadius_};
         listPositions_ = x;
+        ++listFills_;
     };
     const std::size_t capacityNow = static_cast<std::size_t>(listCapacity_);
     if (listCapacity_ > 0 && listEntries_.size() >= capacityNow * n_)
@@ -836,7 +838,9 @@ bool CudaSystem::listServes(const Vector* x)
         return false;
     }
     const double needed = hostEvaluator_->support() * hMax_ + 2 * std::sqrt(d.displacement2);
-    return needed < grid_.list.radius * (1 - 1e-12);
+    const bool serves = needed < grid_.list.radius * (1 - 1e-12);
+    listReuses_ += serves;
+    return serves;
 }
 
 int CudaSystem::largestNeighbourCount() const
@@ -1160,6 +1164,11 @@ std::string CudaSystem::timingReport() const
        << 100 * timer_->seconds(PhaseTimer::interactions) / total << " %, integration and reductions "
        << 100 * timer_->seconds(PhaseTimer::integration) / total << " %; "
        << static_cast<double>(n_) * steps_ / total << " particle-steps/s\n";
+    if (listFills_ > 0)
+    {
+        os << "Neighbour lists: filled " << listFills_ << " times in " << steps_ << " steps; the step's list served "
+           << listReuses_ << " half steps\n";
+    }
     return os.str();
 }
 
