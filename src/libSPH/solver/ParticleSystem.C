@@ -37,13 +37,7 @@ std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const 
 {
 #ifdef SPH_HAVE_CUDA
     std::string why;
-    // Open boundaries on the GPU passed the CPU/GPU agreement test at commit
-    // 6a67f23; since then the transfer runs on the GPU and the pair loops
-    // walk neighbour lists, and that combination has not passed it yet (the
-    // lists' mirror-point bug it found is fixed, not re-run): auto keeps such
-    // cases on the CPU, cuda runs them.
-    const bool gpuAllowed = device == DeviceChoice::cuda || settings.openBoundaries.empty();
-    if (device != DeviceChoice::cpu && gpuAllowed && cudaDevicePresent(&why))
+    if (device != DeviceChoice::cpu && cudaDevicePresent(&why))
     {
         return makeCudaSystem(std::move(fields), settings);
     }

@@ -65,10 +65,7 @@ const std::vector<std::string>& deviceNames();
 DeviceChoice deviceFromName(const std::string& name);
 
 // The backend for the choice; auto takes CUDA when this build has it and a
-// GPU is present, except for cases with open boundaries (their GPU path as
-// it is now has not passed the agreement test on a GPU: auto takes the CPU,
-// cuda the GPU; doc/cuda.md). A
-// FatalError explains a cuda choice that cannot be met.
+// GPU is present. A FatalError explains a cuda choice that cannot be met.
 std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const SolverSettings& settings,
                                                    DeviceChoice device);
 

@@ -101,11 +101,6 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
 
     system_ = makeParticleSystem(std::move(fields), settings_, device_);
     log_ << "Backend: " << system_->backendName() << '\n';
-    if (!settings_.openBoundaries.empty() && device_ == DeviceChoice::automatic)
-    {
-        log_ << "    (open boundaries: device auto runs them on the CPU; -device cuda runs them on the GPU, whose "
-                "current path has not yet passed the CPU/GPU agreement test: doc/cuda.md)\n";
-    }
     // Write times lie on multiples of writeInterval from time 0 and step 0,
     // so that a restart keeps the grid of the run it continues.
     schedule_ = std::make_unique<WriteSchedule>(controls_.writeControl, controls_.writeInterval, 0.0, 0L);

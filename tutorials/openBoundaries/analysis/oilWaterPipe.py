@@ -79,8 +79,45 @@ def massFlows(run):
                    key=lambda f: float(f.split(os.sep)[-2]))
     if not files:
         return None
-    m = np.vstack([np.loadtxt(f, ndmin=2) for f in files])
-    return m
+    # One file per start (postProcessing/openBoundaries/<startTime>); each
+    # counts its cumulative masses from zero. A restart repeats the steps
+    # after its start time, so the earlier file's rows from there on are
+    # superseded, and the later file's masses continue from the earlier's.
+    parts = [np.loadtxt(f, ndmin=2) for f in files]
+    starts = [float(f.split(os.sep)[-2]) for f in files]
+    out = []
+    offset = None
+    for k, m in enumerate(parts):
+        if k + 1 < len(parts):
+            m = m[m[:, 0] <= starts[k + 1] + 1e-12]
+        if len(m) == 0:
+            continue
+        m = m.copy()
+        if offset is not None:
+            m[:, 1:-1:2] += offset
+        offset = m[-1, 1:-1:2].copy()
+        out.append(m)
+    return np.vstack(out)
+
+
+def massFlowsSelfCheck():
+    """A run restarted at t = 1 from a write before its stop at 1.5:
+    massFlows must drop the superseded rows and continue the masses."""
+    import tempfile
+    failures = []
+    with tempfile.TemporaryDirectory() as run:
+        def write(start, rows):
+            d = os.path.join(run, "postProcessing", "openBoundaries", start)
+            os.makedirs(d)
+            np.savetxt(os.path.join(d, "massFlow.dat"), np.array(rows), header="time ...")
+        # 2 kg/s into each inlet, 4 kg/s out, 100 particles
+        write("0", [[t, 2 * t, 2, 2 * t, 2, 4 * t, 4, 100] for t in (0.5, 1.0, 1.5)])
+        write("1", [[1 + t, 2 * t, 2, 2 * t, 2, 4 * t, 4, 100] for t in (0.5, 1.0)])
+        m = massFlows(run)
+        expected = [[t, 2 * t, 2, 2 * t, 2, 4 * t, 4, 100] for t in (0.5, 1.0, 1.5, 2.0)]
+        if m is None or m.shape != (4, 8) or not np.allclose(m, expected):
+            failures.append("massFlows does not stitch a restart: %s" % (None if m is None else m.tolist()))
+    return failures
 
 
 def holdupAlong(x, phase, vol, D, L, nBins):
@@ -345,7 +382,7 @@ def main(argv):
         print(__doc__)
         return 1
     case, runs = args[0], args[1:]
-    rows, series, failures = [], {}, []
+    rows, series, failures = [], {}, massFlowsSelfCheck() if test else []
     for run in runs:
         row, s, f = analyse(case, run, plot)
         rows.append(row)
