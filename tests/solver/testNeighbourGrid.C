@@ -312,3 +312,26 @@ TEST(NeighbourList, walksAsTheCells3DPeriodicXOnly)
 {
     expectListWalksAsCells(3, {{true, false, false}}, 1500, 0.15, 52, 14);
 }
+
+// The cell keys number each cell once, below keyCount(), and put the
+// cells of a 2 x 2 x 2 block one after the other (the particle order that
+// keeps a search radius's neighbours in few index ranges).
+TEST(NeighbourGrid, cellKeysAreBlocked)
+{
+    PeriodicBox box;
+    const NeighbourGrid g = CellList::geometry(Vector(0, 0, 0), Vector(1.0, 0.7, 0.45), 0.2, box, 3);
+    ASSERT_EQ(g.n[0], 11);  // odd counts: the last blocks are cut
+    std::set<int> keys;
+    for (int cz = 0; cz < g.n[2]; ++cz)
+        for (int cy = 0; cy < g.n[1]; ++cy)
+            for (int cx = 0; cx < g.n[0]; ++cx)
+            {
+                const int k = g.cellKey(cx, cy, cz);
+                EXPECT_GE(k, 0);
+                EXPECT_LT(k, g.keyCount());
+                keys.insert(k);
+                const int b = g.cellKey(cx & ~1, cy & ~1, cz & ~1);  // the block's first cell
+                EXPECT_EQ(k - b, (cz & 1) * 4 + (cy & 1) * 2 + (cx & 1));
+            }
+    EXPECT_EQ(static_cast<long>(keys.size()), static_cast<long>(g.n[0]) * g.n[1] * g.n[2]);
+}

@@ -715,7 +715,7 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
         lo.z = hi.z = 0;
     }
     const NeighbourGrid g = CellList::geometry(lo, hi, radius, settings_.periodic, settings_.dimensions);
-    const int nCells = g.n[0] * g.n[1] * g.n[2];
+    const int nCells = static_cast<int>(g.keyCount());
     cellKeysKernel<<<blocks(n_), block>>>(g, x, ni_, keys_.data(), index_.data());
     cudaCheck(cudaGetLastError(), "cell keys kernel");
     int endBit = 1;
