@@ -157,6 +157,18 @@ std::vector<Visit> visits(const NeighbourGrid& g, int i, const std::vector<Vecto
     return v;
 }
 
+// The same pairs in the same order with bit-identical r_ij and r^2.
+void expectSameVisits(const std::vector<Visit>& a, const std::vector<Visit>& b, int i)
+{
+    ASSERT_EQ(a.size(), b.size()) << "particle " << i;
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+        EXPECT_EQ(a[k].j, b[k].j);
+        EXPECT_EQ(a[k].r2, b[k].r2);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].rij[c], b[k].rij[c]);
+    }
+}
+
 // A grid with a neighbour list filled for listRadius walks the same pairs
 // in the same order with bit-identical r_ij as the cells alone, for the
 // list's radius and smaller ones, and for particles whose neighbours
@@ -189,15 +201,7 @@ void expectListWalksAsCells(int dims, std::array<bool, 3> periodic, int n, doubl
         viaList += listed.list.covers(i, listRadius);
         for (double radius : {listRadius, 0.7 * listRadius})
         {
-            const std::vector<Visit> a = visits(plain, i, x, radius);
-            const std::vector<Visit> b = visits(listed, i, x, radius);
-            ASSERT_EQ(a.size(), b.size()) << "particle " << i << ", radius " << radius;
-            for (std::size_t k = 0; k < a.size(); ++k)
-            {
-                EXPECT_EQ(a[k].j, b[k].j);
-                EXPECT_EQ(a[k].r2, b[k].r2);
-                for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].rij[c], b[k].rij[c]);
-            }
+            expectSameVisits(visits(plain, i, x, radius), visits(listed, i, x, radius), i);
         }
         EXPECT_EQ(count[static_cast<std::size_t>(i)], static_cast<int>(visits(plain, i, x, listRadius).size()));
     }
@@ -260,13 +264,7 @@ void expectListServesMovedParticles(int dims, std::array<bool, 3> periodic, int 
         std::vector<Visit> b = visits(listed, i, x1, radius);
         std::sort(a.begin(), a.end(), byJ);
         std::sort(b.begin(), b.end(), byJ);
-        ASSERT_EQ(a.size(), b.size()) << "particle " << i;
-        for (std::size_t k = 0; k < a.size(); ++k)
-        {
-            EXPECT_EQ(a[k].j, b[k].j);
-            EXPECT_EQ(a[k].r2, b[k].r2);
-            for (int c = 0; c < 3; ++c) EXPECT_EQ(a[k].rij[c], b[k].rij[c]);
-        }
+        expectSameVisits(a, b, i);
         pairs += static_cast<long>(a.size());
     }
     EXPECT_GT(pairs, 5L * n);
@@ -311,27 +309,4 @@ TEST(NeighbourList, walksAsTheCells3DPeriodicAll)
 TEST(NeighbourList, walksAsTheCells3DPeriodicXOnly)
 {
     expectListWalksAsCells(3, {{true, false, false}}, 1500, 0.15, 52, 14);
-}
-
-// The cell keys number each cell once, below keyCount(), and put the
-// cells of a 2 x 2 x 2 block one after the other (the particle order that
-// keeps a search radius's neighbours in few index ranges).
-TEST(NeighbourGrid, cellKeysAreBlocked)
-{
-    PeriodicBox box;
-    const NeighbourGrid g = CellList::geometry(Vector(0, 0, 0), Vector(1.0, 0.7, 0.45), 0.2, box, 3);
-    ASSERT_EQ(g.n[0], 11);  // odd counts: the last blocks are cut
-    std::set<int> keys;
-    for (int cz = 0; cz < g.n[2]; ++cz)
-        for (int cy = 0; cy < g.n[1]; ++cy)
-            for (int cx = 0; cx < g.n[0]; ++cx)
-            {
-                const int k = g.cellKey(cx, cy, cz);
-                EXPECT_GE(k, 0);
-                EXPECT_LT(k, g.keyCount());
-                keys.insert(k);
-                const int b = g.cellKey(cx & ~1, cy & ~1, cz & ~1);  // the block's first cell
-                EXPECT_EQ(k - b, (cz & 1) * 4 + (cy & 1) * 2 + (cx & 1));
-            }
-    EXPECT_EQ(static_cast<long>(keys.size()), static_cast<long>(g.n[0]) * g.n[1] * g.n[2]);
 }

@@ -40,7 +40,8 @@ void CellList::build(const std::vector<Vector>& x, double radius, const Periodic
         lo = hi = Vector();
     }
     grid_ = geometry(lo, hi, radius, box, dimensions);
-    const std::size_t nCells = static_cast<std::size_t>(grid_.keyCount());
+    const std::size_t nCells = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1])
+        * static_cast<std::size_t>(grid_.n[2]);
     // Counting sort by cell: stable, so equal states give equal orders.
     cellStart_.assign(nCells + 1, 0);
     particleCell_.resize(x.size());
@@ -106,11 +107,7 @@ NeighbourGrid CellList::geometry(Vector lo, Vector hi, double radius, const Peri
             g.origin[a] = lo[a];
         }
     }
-    for (int a = 0; a < 3; ++a)
-    {
-        g.blocks[a] = a < dimensions ? (g.n[a] + 1) / 2 : 1;
-    }
-    const double nCells = double(g.blocks[0]) * double(g.blocks[1]) * double(g.blocks[2]) * g.cellsPerBlock();
+    const double nCells = double(g.n[0]) * double(g.n[1]) * double(g.n[2]);
     if (nCells > 2e8)
     {
         throw FatalError("The neighbour search needs " + formatScalar(nCells) + " cells: the particles are spread too far");

@@ -21,6 +21,19 @@ struct PeriodicBox
 
     SPH_HD Vector length() const { return max - min; }
     SPH_HD bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
+    // The offset of the image nearest to a separation d = x_i - x_j along
+    // the periodic axes (x_i - (x_j + offset) is the short way round): the
+    // one the cell walk applies to a pair within a third of the period.
+    SPH_HD Vector nearestImageOffset(const Vector& d) const
+    {
+        Vector s;
+        for (int a = 0; a < 3; ++a)
+        {
+            const double L = max[a] - min[a];
+            s[a] = !periodic[a] ? 0.0 : (d[a] > 0.5 * L ? L : (d[a] < -0.5 * L ? -L : 0.0));
+        }
+        return s;
+    }
     // Brings a position back into [min, max) along the periodic axes.
     SPH_HD Vector wrap(Vector x) const
     {
@@ -72,16 +85,10 @@ struct NeighbourList
 struct NeighbourGrid
 {
     // Cells are half the search radius wide (CellList::geometry): a walk
-    // spans two cells each way, and prunes the ones out of reach. The cells
-    // are numbered in blocks of 2 x 2 (x 2), a block's cells one after the
-    // other, the blocks row by row: sorted by that key, the particles of a
-    // block (a cube of the search radius) are contiguous, so a particle's
-    // neighbours lie in as few index ranges as with cells of the full
-    // radius (the gathers of the pair passes touch as few cache lines).
+    // spans two cells each way, and prunes the ones out of reach.
     static constexpr int cellsPerRadius = 2;
 
     int n[3] = {1, 1, 1};
-    int blocks[3] = {1, 1, 1};       // ceil(n / 2) along each axis used
     double size[3] = {1, 1, 1};
     Vector origin;
     PeriodicBox box;
@@ -96,22 +103,9 @@ struct NeighbourGrid
         return k < 0 ? 0 : (k >= n[a] ? n[a] - 1 : k);
     }
 
-    // Cells in a block: 4 in 2-D, 8 in 3-D.
-    SPH_HD int cellsPerBlock() const { return dims == 3 ? 8 : 4; }
-
-    // The key of cell (cx, cy, cz): its block's index, then its place in the block.
-    SPH_HD int cellKey(int cx, int cy, int cz) const
-    {
-        const int block = ((cz >> 1) * blocks[1] + (cy >> 1)) * blocks[0] + (cx >> 1);
-        return block * cellsPerBlock() + (((cz & 1) << 2) | ((cy & 1) << 1) | (cx & 1));
-    }
-
-    // Keys run from 0 to keyCount() - 1 (some, in blocks cut by the grid's end, hold no cell).
-    SPH_HD long keyCount() const { return static_cast<long>(blocks[0]) * blocks[1] * blocks[2] * cellsPerBlock(); }
-
     SPH_HD int cellOf(const Vector& x) const
     {
-        return cellKey(cellCoordinate(x.x, 0), cellCoordinate(x.y, 1), cellCoordinate(x.z, 2));
+        return (cellCoordinate(x.z, 2) * n[1] + cellCoordinate(x.y, 1)) * n[0] + cellCoordinate(x.x, 0);
     }
 
     // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
@@ -127,14 +121,11 @@ struct NeighbourGrid
         if (list.covers(i, radius))
         {
             const int count = list.count[i];
-            const Vector L = box.length();
             for (int k = 0; k < count; ++k)
             {
                 const int j = list.entries[k * list.stride + i];
                 const Vector& xj = x[j];
-                const Vector shift(nearestImage(xi.x - xj.x, 0, L.x), nearestImage(xi.y - xj.y, 1, L.y),
-                                   nearestImage(xi.z - xj.z, 2, L.z));
-                const Vector rij = xi - (xj + shift);
+                const Vector rij = xi - (xj + box.nearestImageOffset(xi - xj));
                 const double r2 = magSqr(rij);
                 if (r2 < r2max)
                 {
@@ -165,17 +156,6 @@ struct NeighbourGrid
     }
 
 private:
-    // The offset of the image of j nearest to i along an axis (d = x_i - x_j):
-    // the one the cell walk applies to a pair within a third of the period.
-    SPH_HD double nearestImage(double d, int axis, double L) const
-    {
-        if (!box.periodic[axis])
-        {
-            return 0.0;
-        }
-        return d > 0.5 * L ? L : (d < -0.5 * L ? -L : 0.0);
-    }
-
     static SPH_HD double square(double v) { return v * v; }
 
     // The distance along axis a from xa to the slab of (unwrapped) cell k:
@@ -239,38 +219,30 @@ private:
                 int x0 = c[0] - reach, x1 = c[0] + reach;
                 while (x0 < c[0] && outOfReach(square(slabDistance(xi.x, x0, 0)) + d2, r2max)) ++x0;
                 while (x1 > c[0] && outOfReach(square(slabDistance(xi.x, x1, 0)) + d2, r2max)) --x1;
-                // The row's cells in key order where they follow each other
-                // (the two of a block along x): one range for each such run.
-                int runBegin = 0, runEnd = 0;  // key range of the current run
-                double runShift = 0;
+                // The cells along x of a row that does not wrap are
+                // contiguous in cell order: one range, as DualSPHysics walks them.
+                const int row = (cz * n[1] + cy) * n[0];
+                if (!box.periodic[0] || (x0 >= 0 && x1 < n[0]))
+                {
+                    const int lo = x0 < 0 ? 0 : x0, hi = x1 >= n[0] ? n[0] - 1 : x1;
+                    if (lo <= hi)
+                    {
+                        visitRange(i, xi, x, cellStart[row + lo], cellStart[row + hi + 1], Vector(0, sy, sz), r2max,
+                                   g);
+                    }
+                    continue;
+                }
                 for (int cx = x0; cx <= x1; ++cx)
                 {
                     int wx = cx;
                     double sx = 0;
                     if (wx < 0 || wx >= n[0])
                     {
-                        if (!box.periodic[0]) continue;
                         sx = wx < 0 ? -L.x : L.x;
                         wx = wx < 0 ? wx + n[0] : wx - n[0];
                     }
-                    const int key = cellKey(wx, cy, cz);
-                    if (runEnd > runBegin && key == runEnd && sx == runShift)
-                    {
-                        ++runEnd;
-                        continue;
-                    }
-                    if (runEnd > runBegin)
-                    {
-                        visitRange(i, xi, x, cellStart[runBegin], cellStart[runEnd], Vector(runShift, sy, sz), r2max,
-                                   g);
-                    }
-                    runBegin = key;
-                    runEnd = key + 1;
-                    runShift = sx;
-                }
-                if (runEnd > runBegin)
-                {
-                    visitRange(i, xi, x, cellStart[runBegin], cellStart[runEnd], Vector(runShift, sy, sz), r2max, g);
+                    visitRange(i, xi, x, cellStart[row + wx], cellStart[row + wx + 1], Vector(sx, sy, sz), r2max,
+                               g);
                 }
             }
         }

@@ -317,16 +317,8 @@ struct DriftOf
     PeriodicBox box;
     __host__ __device__ ListDrift operator()(int i) const
     {
-        Vector d = x[i] - listed[i];
-        const Vector L = box.length();
-        for (int a = 0; a < 3; ++a)
-        {
-            if (box.periodic[a])
-            {
-                d[a] = d[a] > 0.5 * L[a] ? d[a] - L[a] : (d[a] < -0.5 * L[a] ? d[a] + L[a] : d[a]);
-            }
-        }
-        return ListDrift{magSqr(d), count[i]};
+        const Vector d = x[i] - listed[i];
+        return ListDrift{magSqr(d - box.nearestImageOffset(d)), count[i]};
     }
 };
 
@@ -715,7 +707,7 @@ void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticle
         lo.z = hi.z = 0;
     }
     const NeighbourGrid g = CellList::geometry(lo, hi, radius, settings_.periodic, settings_.dimensions);
-    const int nCells = static_cast<int>(g.keyCount());
+    const int nCells = g.n[0] * g.n[1] * g.n[2];
     cellKeysKernel<<<blocks(n_), block>>>(g, x, ni_, keys_.data(), index_.data());
     cudaCheck(cudaGetLastError(), "cell keys kernel");
     int endBit = 1;
