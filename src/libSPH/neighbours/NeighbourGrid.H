@@ -23,7 +23,8 @@ struct PeriodicBox
     SPH_HD bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
     // The offset of the image nearest to a separation d = x_i - x_j along
     // the periodic axes (x_i - (x_j + offset) is the short way round): the
-    // one the cell walk applies to a pair within a third of the period.
+    // one the cell walk applies to a pair closer than half the period (a
+    // period holds at least 2.5 search radii, CellList::geometry).
     SPH_HD Vector nearestImageOffset(const Vector& d) const
     {
         Vector s;
