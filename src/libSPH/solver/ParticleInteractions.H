@@ -101,7 +101,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
 
     const double radius = F::Kernel::support * k.hMax;
     grid.forEachNeighbour(i, self.x, PackedPositions{P}, radius, [&](int j, const Vector& rijD, double r2D) {
-        const PackedParticle& pj = P[j];
+        const PackedParticle pj = loadPacked(P, j);
         const R hij = R(0.5) * (hi + R(pj.h));
         const R r2 = R(r2D);
         const R r = std::sqrt(r2);

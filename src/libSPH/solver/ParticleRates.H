@@ -27,7 +27,7 @@ struct RateInputs
 // read it for every neighbour, and one 96-byte record is a cache line or
 // two where eleven arrays are eleven (each backend packs RateInputs into
 // these before a pass).
-struct PackedParticle
+struct alignas(16) PackedParticle
 {
     Vector x;
     double h;
@@ -44,6 +44,26 @@ SPH_HD inline PackedParticle packParticle(const RateInputs& in, int i)
 {
     return {in.x[i], in.h[i], in.u[i], in.rho[i], in.p ? in.p[i] : 0.0, in.c ? in.c[i] : 0.0, in.m[i], in.phase[i],
             in.kind[i]};
+}
+
+// Neighbour j's whole record in six 16-byte loads on the GPU (the compiler
+// left alone issues one 8-byte load per field: the pair loops wait on the
+// L1 for those gathers); a plain copy on the host.
+SPH_HD inline PackedParticle loadPacked(const PackedParticle* P, int j)
+{
+#ifdef __CUDA_ARCH__
+    static_assert(sizeof(PackedParticle) == 6 * sizeof(double2), "six 16-byte words");
+    PackedParticle r;
+    const double2* from = reinterpret_cast<const double2*>(P + j);
+    double2* to = reinterpret_cast<double2*>(&r);
+    for (int k = 0; k < 6; ++k)
+    {
+        to[k] = __ldg(from + k);
+    }
+    return r;
+#else
+    return P[j];
+#endif
 }
 
 // The positions of packed particles, for NeighbourGrid::forEachNeighbour.

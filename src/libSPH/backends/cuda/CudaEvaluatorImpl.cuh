@@ -10,6 +10,15 @@ namespace sph
 
 inline constexpr int interactionBlock = 128;
 
+// Blocks of the float rates kernel each multiprocessor must hold: a cap on
+// its registers, for more warps to hide the neighbour gathers' latency
+// (doc/performance.md, "Profile"). 0: the compiler's choice.
+#ifndef SPH_FLOAT_RATES_MIN_BLOCKS
+#define SPH_FLOAT_RATES_MIN_BLOCKS 0
+#endif
+template<class F>
+inline constexpr int ratesMinBlocks = F::precision == PrecisionChoice::floatPrecision ? SPH_FLOAT_RATES_MIN_BLOCKS : 0;
+
 inline int blocksFor(int n, int block) { return (n + block - 1) / block; }
 
 // Packs the particles for the pair loops (ParticleRates.H).
@@ -27,7 +36,7 @@ __global__ void wallStateKernel(int n, NeighbourGrid grid, const PackedParticle*
 }
 
 template<class F>
-__global__ void ratesKernel(int n, NeighbourGrid grid, const PackedParticle* P, const Vector* uViscous,
+__global__ void __launch_bounds__(interactionBlock, ratesMinBlocks<F>) ratesKernel(int n, NeighbourGrid grid, const PackedParticle* P, const Vector* uViscous,
                             PhaseTable phases, RateCoefficients k, RateOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
