@@ -129,6 +129,27 @@ TEST(FunctionObjects, WriteIntervalCountsWriteTimes)
     EXPECT_EQ(writtenTimes(dir.path() / "postProcessing/profile"), (std::set<std::string>{"0", "2", "4", "6"}));
 }
 
+// runTime samples the first step and then the first step past each
+// multiple of the interval, whatever the step: here 0.3 s steps, 0.5 s
+// interval; an interval of simulated time needs a positive writeInterval.
+TEST(FunctionObjects, RunTimeEveryIntervalOfSimulatedTime)
+{
+    TempDir dir;
+    const ParticleFields f = block();
+    auto fos = makeFunctionObjects(control("functions { profile { type sets; writeControl runTime; writeInterval 0.5;\n" + setsEntry + "} }\n"));
+    for (long i = 0; i < 8; ++i)
+    {
+        RunState s = makeState(f, PeriodicBox(), i, false, dir.str(), std::to_string(i));
+        s.time = 0.3 * i;  // 0 0.3 0.6 0.9 1.2 1.5 1.8 2.1
+        fos[0]->execute(s);
+    }
+    EXPECT_EQ(writtenTimes(dir.path() / "postProcessing/profile"), (std::set<std::string>{"0", "2", "4", "5", "7"}));
+    expectIOError([&] { makeFunctionObjects(control("functions { a { type sets; writeControl runTime;\n" + setsEntry + "} }\n")); },
+                  "writeInterval");
+    expectIOError([&] { makeFunctionObjects(control("functions { a { type sets; writeControl runTime; writeInterval -1;\n" + setsEntry + "} }\n")); },
+                  "writeInterval", 3);
+}
+
 // A misspelt field stops the run at its first step, not at the first write
 // (which may be hours later).
 TEST(FunctionObjects, UnknownFieldFoundAtTheFirstExecute)

@@ -1,6 +1,7 @@
 #include "SetsFunctionObject.H"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sph
 {
@@ -8,7 +9,7 @@ namespace sph
 const std::vector<std::string>& SetsFunctionObject::writeControlNames()
 {
     // In the order of the WriteControl enumeration.
-    static const std::vector<std::string> n{"timeStep", "writeTime"};
+    static const std::vector<std::string> n{"timeStep", "writeTime", "runTime"};
     return n;
 }
 
@@ -23,7 +24,14 @@ SetsFunctionObject::SetsFunctionObject(const std::string& name, const Dictionary
     const std::string wc = dict.getChoiceOrDefault("writeControl", writeControlNames(), "timeStep");
     control_ = static_cast<WriteControl>(std::find(writeControlNames().begin(), writeControlNames().end(), wc)
                                          - writeControlNames().begin());
-    interval_ = dict.getCheckOrDefault<int>("writeInterval", 1, [](const int& n) { return n >= 1; }, "at least 1");
+    if (control_ == WriteControl::runTime)
+    {
+        interval_ = dict.getCheck<double>("writeInterval", [](const double& dt) { return dt > 0; }, "positive");
+    }
+    else
+    {
+        interval_ = dict.getCheckOrDefault<int>("writeInterval", 1, [](const int& n) { return n >= 1; }, "at least 1");
+    }
 }
 
 std::string SetsFunctionObject::outputDir(const RunState& state) const
@@ -50,12 +58,20 @@ void SetsFunctionObject::execute(const RunState& state)
     bool due = false;
     if (control_ == WriteControl::timeStep)
     {
-        due = state.index % interval_ == 0;
+        due = state.index % static_cast<long>(interval_) == 0;
+    }
+    else if (control_ == WriteControl::runTime)
+    {
+        // The tolerance keeps a time landing on a multiple (up to round-off
+        // in its sum of steps) in the interval it ends.
+        const long k = static_cast<long>(std::floor(state.time / interval_ + 1e-9));
+        due = k != lastInterval_;
+        lastInterval_ = k;
     }
     else if (state.writeTime)
     {
         // Every interval-th write time, the first one included.
-        due = writeTimesSeen_ % interval_ == 0;
+        due = writeTimesSeen_ % static_cast<long>(interval_) == 0;
         ++writeTimesSeen_;
     }
     if (!due)

@@ -8,8 +8,9 @@
 //       {
 //           type            sets;
 //           libs            (sampling);    // accepted, ignored
-//           writeControl    writeTime;     // or timeStep (the default)
-//           writeInterval   1;             // every N steps / N write times
+//           writeControl    writeTime;     // or timeStep (the default), runTime
+//           writeInterval   1;             // every N steps / N write times /
+//                                          // every interval of simulated time
 //           fields          (U p);
 //           setFormat       raw;
 //           interpolationScheme cellPoint; // accepted, ignored
@@ -30,7 +31,7 @@ namespace sph
 class SetsFunctionObject : public FunctionObject
 {
 public:
-    enum class WriteControl { timeStep, writeTime };
+    enum class WriteControl { timeStep, writeTime, runTime };
 
     SetsFunctionObject(const std::string& name, const Dictionary& dict);
 
@@ -43,7 +44,8 @@ public:
     static const std::vector<std::string>& writeControlNames();
 
     WriteControl writeControl() const { return control_; }
-    int writeInterval() const { return interval_; }
+    // Steps or write times (timeStep, writeTime), seconds (runTime).
+    double writeInterval() const { return interval_; }
     LineSampler& sampler() { return sampler_; }
 
     // <caseDir>/postProcessing/<name>/<timeName>
@@ -52,8 +54,12 @@ public:
 private:
     LineSampler sampler_;
     WriteControl control_ = WriteControl::timeStep;
-    int interval_ = 1;
+    double interval_ = 1;
     long writeTimesSeen_ = 0;
+    // runTime: the number of whole intervals of the last time sampled
+    // (the first step samples, then the first step past each multiple,
+    // as OpenFOAM's runTime control does; a restart goes on in step).
+    long lastInterval_ = LONG_MIN;
     bool checked_ = false;
     long lastIndex_ = LONG_MIN;  // a step executed twice is written once
 };

@@ -21,7 +21,12 @@ monitor), writes one row of validation.csv:
 - the streamwise velocity across the pipe at the three stations (the
   `stations` sets, averaged over the sampled times of the run's last
   half), its peak per station in the row, and, in comparison.csv, its
-  RMS difference from the interFoam twin's over the twin's peak.
+  RMS difference from the interFoam twin's over the twin's peak;
+- the water height at each station against time, from the same sets
+  (D times the mean water fraction across the line), its mean over the
+  last half and its drift over the last two seconds (heightDrift_mm: the
+  mean of the last second less that of the second before, the largest
+  station's), the equilibrium monitor both codes share.
 
 Runs of the interFoam twin (makeCase.py --solver interFoam) give the
 holdup, interface heights, roughness and pressure gradient from their
@@ -34,8 +39,9 @@ particles (a sound run keeps its count to +-0.5 %: buffers recycle whole
 particles; the pipe that drained by tensile instability lost 2.7 % of them
 in 0.6 s, README.md), or an inlet's mean flow is off eq. 29's by more than 10 %.
 Plots (unless --no-plot): pipe_<run>.png (the phases along the pipe),
-holdup.png (the holdup along the pipe, all runs) and profiles.png (U_x
-across the pipe at the stations, all runs); for the interFoam twin
+holdup.png (the holdup along the pipe, all runs), profiles.png (U_x
+across the pipe at the stations, all runs) and heights.png (the water
+height at the stations against time, all runs); for the interFoam twin
 pipe_<run>.png shows its cells coloured by alpha.water.
 """
 
@@ -201,6 +207,55 @@ def velocityStations(run):
     return {mm: (y, u / counts[mm]) for mm, (y, u) in sums.items()}
 
 
+# run name -> {station in mm: (times, water height [m])}, for heights.png
+HEIGHTS = {}
+
+
+def stationWaterHeights(run, D):
+    """The water height at each station against time: D times the mean
+    water fraction across the pipe on the `stations` lines (SPH: one minus
+    the Shepard-interpolated phase index, oil 1; interFoam: alpha.water),
+    at every sampled time. {mm: (times, heights)}."""
+    sdir = os.path.join(run, "postProcessing", "stations")
+    if not os.path.isdir(sdir):
+        return {}
+    times = sorted((d for d in os.listdir(sdir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+    out = {}
+    for tp in times:
+        for f in glob.glob(os.path.join(sdir, tp, "x*_*.xy")):
+            m = re.match(r"x(\d+)_(phase|alpha\.water)\.xy", os.path.basename(f))
+            if not m:
+                continue
+            d = np.loadtxt(f)
+            water = np.clip(1 - d[:, 1], 0, 1) if m.group(2) == "phase" else np.clip(d[:, 1], 0, 1)
+            y = d[:, 0]
+            height = np.sum(0.5 * (water[1:] + water[:-1]) * np.diff(y)) / (y[-1] - y[0]) * D
+            out.setdefault(int(m.group(1)), ([], []))
+            out[int(m.group(1))][0].append(float(tp))
+            out[int(m.group(1))][1].append(height)
+    return {mm: (np.array(t), np.array(h)) for mm, (t, h) in out.items()}
+
+
+def addStationHeights(row, run, D):
+    """Per station: the water height's mean over the run's last half (beside
+    the binned holdup of the last instant) and its drift, the mean over the
+    last second less the mean over the second before, in mm: an equilibrium
+    monitor that reads the same in both codes."""
+    heights = stationWaterHeights(run, D)
+    HEIGHTS[row["run"]] = heights
+    drifts = []
+    for mm, (t, h) in sorted(heights.items()):
+        if len(t) < 4:
+            continue
+        last = t >= 0.5 * t[-1]
+        row["meanWaterHeight_x%d" % mm] = round(float(h[last].mean()), 6)
+        a, b = t >= t[-1] - 1, (t >= t[-1] - 2) & (t < t[-1] - 1)
+        if t[-1] - t[0] >= 2 and a.any() and b.any():
+            drifts.append(abs(float(h[a].mean() - h[b].mean())))
+    if drifts:
+        row["heightDrift_mm"] = round(1e3 * max(drifts), 3)
+
+
 def addProfiles(row, run):
     profiles = velocityStations(run)
     PROFILES[row["run"]] = profiles
@@ -257,6 +312,7 @@ def analyseInterFoam(case, run, plot):
     row["smearedShare"] = round(float(((alpha > 0.1) & (alpha < 0.9) & inPipe).sum() / inPipe.sum()), 4)
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
+    addStationHeights(row, run, D)
     logPath = os.path.join(run, "log.interFoam")
     if os.path.isfile(logPath):
         clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", open(logPath).read())
@@ -316,6 +372,7 @@ def analyse(case, run, plot):
                       else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
+    addStationHeights(row, run, D)
     if plot:
         pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
                     c=np.where(phase == 1, "#d95f02", "#1f78b4"))
@@ -327,6 +384,7 @@ def writeComparison(case, rows):
     twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma])."""
     byName = {r["run"]: r for r in rows}
     keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
+        + sorted(k for k in rows[0] if k.startswith("meanWaterHeight_x")) \
         + sorted((k for k in rows[0] if k.startswith("Umax_x")), key=lambda k: int(k[6:]))
     out = []
     for name, r in byName.items():
@@ -352,6 +410,24 @@ def writeComparison(case, rows):
         sphFields.writeCsv(os.path.join(case, "comparison.csv"), list(out[0]), out)
         for o in out:
             print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)" % o)
+
+
+def heightPlot(case, plt):
+    """heights.png: the water height at each station against time, every run."""
+    stations = sorted(set(mm for h in HEIGHTS.values() for mm in h))
+    if not stations:
+        return
+    fig, axes = plt.subplots(1, len(stations), figsize=(3.2 * len(stations), 3.2), sharey=True, squeeze=False)
+    for ax, mm in zip(axes[0], stations):
+        for name, h in HEIGHTS.items():
+            if mm in h:
+                ax.plot(h[mm][0], 1e3 * h[mm][1], "--" if "interFoam" in name else "-", lw=0.8, label=name)
+        ax.set_title("x = %g m" % (mm / 1000.0))
+        ax.set_xlabel("t [s]")
+    axes[0][0].set_ylabel("water height [mm]")
+    axes[0][-1].legend(fontsize=6)
+    fig.tight_layout()
+    sphFields.savePng(fig, os.path.join(case, "heights.png"))
 
 
 def profilePlot(case, plt):
@@ -404,6 +480,7 @@ def main(argv):
         fig.tight_layout()
         sphFields.savePng(fig, os.path.join(case, "holdup.png"))
         profilePlot(case, plt)
+        heightPlot(case, plt)
     for f in failures:
         print("FAILED: " + f)
     return 1 if (failures and test) else 0

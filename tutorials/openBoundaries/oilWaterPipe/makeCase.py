@@ -107,6 +107,15 @@ class Geometry:
         return [self.at(s1, -w), self.at(s1, w), self.at(s0, w), self.at(s0, -w)]
 
 
+def sampling(endTime):
+    """The sets' sampling, the same in both codes: every thousandth of the
+    end time (10 ms for 10 s), so that the means over a run's last half
+    (pressure drop, velocity profiles) average out the pipe's acoustic
+    ringing (+-300 Pa in the SPH pipe: a mean over the ten write times of
+    the last half left dp/dx several times the laminar estimate)."""
+    return "writeControl    runTime;\n        writeInterval   %s;" % g(endTime / 1000)
+
+
 def polygon(points):
     return "{ type polygon; points (%s); }" % " ".join(vec(p) for p in points)
 
@@ -395,7 +404,7 @@ relaxationFactors { equations { ".*" 1; } }
     stations = [0.25 * L, 0.5 * L, 0.75 * L] if L < 1.5 else [0.5, 1.0, 1.5]
     lines = "\n".join("            x%s { type uniform; axis y; start (%s 0 %s); end (%s %s %s); nPoints %d; }"
                       % (g(round(x * 1000)), g(x), g(t / 2), g(x), g(D), g(t / 2), rows + 1) for x in stations)
-    writeOf(out, "system", "controlDict", """application     interFoam;
+    writeOf(out, "system", "controlDict", ("""application     interFoam;
 startFrom       latestTime;
 startTime       0;
 stopAt          endTime;
@@ -421,7 +430,7 @@ functions
     {
         type            sets;
         libs            ("libsampling.so");
-        writeControl    writeTime;
+        @SAMPLING@
         interpolationScheme cellPoint;
         setFormat       raw;
         fields          (U alpha.water);
@@ -434,7 +443,7 @@ functions
     {
         type            sets;
         libs            ("libsampling.so");
-        writeControl    writeTime;
+        @SAMPLING@
         interpolationScheme cellPoint;
         setFormat       raw;
         fields          (p);
@@ -444,7 +453,8 @@ functions
         );
     }
 }
-""" % (g(endTime), g(max(endTime / 20, 1e-3)), lines, g(D / 2), g(t / 2), g(L), g(D / 2), g(t / 2)), meta)
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), lines, g(D / 2), g(t / 2), g(L), g(D / 2), g(t / 2)))
+            .replace("@SAMPLING@", sampling(endTime)), meta)
     # slabs along the pipe (Debian's OpenFOAM has no scotch)
     writeOf(out, "system", "decomposeParDict", "numberOfSubdomains %d;\nmethod          simple;\n"
             "simpleCoeffs    { n (%d 1 1); delta 0.001; }\n" % (max(1, procs), max(1, procs)), meta)
@@ -465,8 +475,11 @@ def main(argv):
             i = args.index(k)
             opts[k] = args[i + 1]
             del args[i:i + 2]
-    if len(args) != 1 or any(a.startswith("--") for a in args):
+    if any(a in ("-h", "-help", "--help") for a in args):
         print(__doc__)
+        return 0
+    if len(args) != 1 or args[0].startswith("-"):
+        print(__doc__, file=sys.stderr)
         return 1
     out = args[0]
     here = os.path.dirname(os.path.abspath(__file__))
@@ -653,7 +666,7 @@ walls
     lines = "\n".join("            x%s { type uniform; axis y; start (%s 0 0); end (%s %s 0); nPoints %d; }"
                       % (g(round(x * 1000)), g(x), g(x), g(D), rows + 1) for x in stations)
     write(os.path.join(out, "system", "controlDict"), "system", "controlDict",
-          """application     sphFoam;
+          ("""application     sphFoam;
 startFrom       latestTime;
 startTime       0;
 stopAt          endTime;
@@ -688,7 +701,7 @@ functions
     stations
     {
         type            sets;
-        writeControl    writeTime;
+        @SAMPLING@
         fields          (U phase);
         sets
         {
@@ -699,7 +712,7 @@ functions
     pressure
     {
         type            sets;
-        writeControl    writeTime;
+        @SAMPLING@
         fields          (p);
         sets
         {
@@ -708,7 +721,7 @@ functions
     }
 }
 """ % (g(endTime), g(max(endTime / 20, 1e-3)), g(rampTime + 1), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
-       g(D / 2)), meta)
+       g(D / 2))).replace("@SAMPLING@", sampling(endTime)), meta)
     print("makeCase.py: %s (%s, %s variant): D/dp = %d, dp = %s m, L = %s m, endTime %s s"
           % (out, opts["--case"], opts["--variant"], rows, g(dp), g(L), g(endTime)))
     return 0

@@ -10,14 +10,20 @@ namespace sph
 
 inline constexpr int interactionBlock = 128;
 
-// Blocks of the float rates kernel each multiprocessor must hold: a cap on
-// its registers, for more warps to hide the neighbour gathers' latency
-// (doc/performance.md, "Profile"). 0: the compiler's choice.
+// Blocks of the rates kernel each multiprocessor must hold: a cap on its
+// registers, for more warps to hide the latency of the neighbour gathers
+// (doc/performance.md, "Profile of the 3-D interaction kernel": 6 took the
+// float 3-D kernel from 96 to 80 registers and its dam break 5 % faster;
+// the 2-D kernels stay near 80 either way). 0: the compiler's choice.
 #ifndef SPH_FLOAT_RATES_MIN_BLOCKS
-#define SPH_FLOAT_RATES_MIN_BLOCKS 0
+#define SPH_FLOAT_RATES_MIN_BLOCKS 6
+#endif
+#ifndef SPH_DOUBLE_RATES_MIN_BLOCKS
+#define SPH_DOUBLE_RATES_MIN_BLOCKS 0
 #endif
 template<class F>
-inline constexpr int ratesMinBlocks = F::precision == PrecisionChoice::floatPrecision ? SPH_FLOAT_RATES_MIN_BLOCKS : 0;
+inline constexpr int ratesMinBlocks =
+    F::precision == PrecisionChoice::floatPrecision ? SPH_FLOAT_RATES_MIN_BLOCKS : SPH_DOUBLE_RATES_MIN_BLOCKS;
 
 inline int blocksFor(int n, int block) { return (n + block - 1) / block; }
 
