@@ -33,7 +33,12 @@ holdup, interface heights, roughness and pressure gradient from their
 alpha.water, cell centres and sets; comparison.csv puts each case's SPH
 run (<case>_laminar) beside its twin (<case>_interFoam).
 
-Usage: oilWaterPipe.py [--no-plot] [--test] caseDir runDir...
+A run directory may also be a stored reference (row.csv, holdup.csv,
+profiles.csv, heights.csv, as --write-reference DIR writes them for each
+interFoam run into DIR/<run>/): its measures are read back, not made, so
+that a case can be compared with an interFoam twin run elsewhere.
+
+Usage: oilWaterPipe.py [--no-plot] [--test] [--write-reference DIR] caseDir runDir...
 --test: exit 1 when a run did not end, lost or gained more than 2 % of its
 particles (a sound run keeps its count to +-0.5 %: buffers recycle whole
 particles; the pipe that drained by tensile instability lost 2.7 % of them
@@ -325,7 +330,87 @@ def analyseInterFoam(case, run, plot):
     return row, (xc, h), failures
 
 
+# A stored reference: an interFoam twin's measures, written by
+# --write-reference, read back as if the run were there (the tutorial keeps
+# the full-size twins in ../oilWaterPipe/reference: hours on two cores).
+REFERENCE_FILES = ("row.csv", "holdup.csv", "profiles.csv", "heights.csv")
+
+
+def isReference(run):
+    return os.path.isfile(os.path.join(run, "row.csv")) and not os.path.isdir(os.path.join(run, "system"))
+
+
+def writeReference(outDir, row, series):
+    """outDir/<run>/: the row (measure, value), the holdup along the pipe,
+    the mean velocity profiles and the station heights against time."""
+    d = os.path.join(outDir, row["run"])
+    os.makedirs(d, exist_ok=True)
+    sphFields.writeCsv(os.path.join(d, "row.csv"), ["measure", "value"],
+                       [{"measure": k, "value": v} for k, v in row.items()])
+    xc, h = series
+    sphFields.writeCsv(os.path.join(d, "holdup.csv"), ["x", "holdup"],
+                       [{"x": "%.6g" % a, "holdup": "%.6g" % b} for a, b in zip(xc, h)])
+    sphFields.writeCsv(os.path.join(d, "profiles.csv"), ["station_mm", "y", "Ux"],
+                       [{"station_mm": mm, "y": "%.6g" % a, "Ux": "%.6g" % b}
+                        for mm, (y, u) in sorted(PROFILES.get(row["run"], {}).items()) for a, b in zip(y, u)])
+    sphFields.writeCsv(os.path.join(d, "heights.csv"), ["station_mm", "t", "height"],
+                       [{"station_mm": mm, "t": "%.6g" % a, "height": "%.6g" % b}
+                        for mm, (t, hh) in sorted(HEIGHTS.get(row["run"], {}).items()) for a, b in zip(t, hh)])
+    print("reference written: %s" % d)
+
+
+def readReference(run):
+    import csv
+
+    def rows(name):
+        with open(os.path.join(run, name)) as fh:
+            return list(csv.DictReader(fh))
+
+    def value(v):
+        if v in ("True", "False"):
+            return v == "True"
+        try:
+            return float(v) if re.search(r"[.eE]|nan|inf", v) else int(v)
+        except ValueError:
+            return v
+    row = {r["measure"]: value(r["value"]) for r in rows("row.csv")}
+    hold = rows("holdup.csv")
+    series = (np.array([float(r["x"]) for r in hold]), np.array([float(r["holdup"]) for r in hold]))
+    for name, store, col in (("profiles.csv", PROFILES, ("y", "Ux")), ("heights.csv", HEIGHTS, ("t", "height"))):
+        out = {}
+        for r in rows(name):
+            out.setdefault(int(r["station_mm"]), ([], []))
+            out[int(r["station_mm"])][0].append(float(r[col[0]]))
+            out[int(r["station_mm"])][1].append(float(r[col[1]]))
+        store[row["run"]] = {mm: (np.array(a), np.array(b)) for mm, (a, b) in out.items()}
+    row["source"] = "stored reference"
+    return row, series, []
+
+
+def referenceSelfCheck():
+    """A stored reference must read back as it was written."""
+    import tempfile
+    failures = []
+    row = {"run": "caseX_interFoam", "solver": "interFoam", "ended": True, "cells": 7, "dpdx": -52.274}
+    series = (np.array([0.1, 0.3]), np.array([0.4, 0.45]))
+    PROFILES[row["run"]] = {500: (np.array([0.0, 0.01]), np.array([0.0, 0.5]))}
+    HEIGHTS[row["run"]] = {500: (np.array([0.0, 0.01, 0.02]), np.array([0.02, 0.01, 0.008]))}
+    with tempfile.TemporaryDirectory() as d:
+        writeReference(d, row, series)
+        back, s, _ = readReference(os.path.join(d, row["run"]))
+    back.pop("source", None)
+    if back != row or not all(np.allclose(a, b) for a, b in zip(s, series)) \
+       or not np.allclose(HEIGHTS[row["run"]][500][1], [0.02, 0.01, 0.008]) \
+       or not np.allclose(PROFILES[row["run"]][500][1], [0.0, 0.5]):
+        failures.append("a stored reference does not read back: %s" % back)
+    PROFILES.pop(row["run"])
+    HEIGHTS.pop(row["run"])
+    return failures
+
+
 def analyse(case, run, plot):
+    if isReference(run):
+        return readReference(run)
     if isInterFoam(run):
         return analyseInterFoam(case, run, plot)
     par = parameters(run)
@@ -412,41 +497,37 @@ def writeComparison(case, rows):
             print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)" % o)
 
 
-def heightPlot(case, plt):
-    """heights.png: the water height at each station against time, every run."""
-    stations = sorted(set(mm for h in HEIGHTS.values() for mm in h))
+def stationPlot(case, plt, store, fileName, draw, xlabel, ylabel, width):
+    """fileName: one panel per station, every run of store ({run: {mm: data}})
+    drawn by draw(ax, data, style, name)."""
+    stations = sorted(set(mm for p in store.values() for mm in p))
     if not stations:
         return
-    fig, axes = plt.subplots(1, len(stations), figsize=(3.2 * len(stations), 3.2), sharey=True, squeeze=False)
+    fig, axes = plt.subplots(1, len(stations), figsize=(width * len(stations), 3.4), sharey=True, squeeze=False)
     for ax, mm in zip(axes[0], stations):
-        for name, h in HEIGHTS.items():
-            if mm in h:
-                ax.plot(h[mm][0], 1e3 * h[mm][1], "--" if "interFoam" in name else "-", lw=0.8, label=name)
+        for name, p in store.items():
+            if mm in p:
+                draw(ax, p[mm], "interFoam" in name, name)
         ax.set_title("x = %g m" % (mm / 1000.0))
-        ax.set_xlabel("t [s]")
-    axes[0][0].set_ylabel("water height [mm]")
+        ax.set_xlabel(xlabel)
+    axes[0][0].set_ylabel(ylabel)
     axes[0][-1].legend(fontsize=6)
     fig.tight_layout()
-    sphFields.savePng(fig, os.path.join(case, "heights.png"))
+    sphFields.savePng(fig, os.path.join(case, fileName))
 
 
 def profilePlot(case, plt):
     """profiles.png: U_x across the pipe at each station, every run."""
-    stations = sorted(set(mm for p in PROFILES.values() for mm in p))
-    if not stations:
-        return
-    fig, axes = plt.subplots(1, len(stations), figsize=(3 * len(stations), 3.6), sharey=True, squeeze=False)
-    for ax, mm in zip(axes[0], stations):
-        for name, p in PROFILES.items():
-            if mm in p:
-                y, u = p[mm]
-                ax.plot(u, 1e3 * y, "s--" if "interFoam" in name else "o-", ms=3, label=name)
-        ax.set_title("x = %g m" % (mm / 1000.0))
-        ax.set_xlabel("U_x [m/s] (mean, last half)")
-    axes[0][0].set_ylabel("y [mm]")
-    axes[0][-1].legend(fontsize=6)
-    fig.tight_layout()
-    sphFields.savePng(fig, os.path.join(case, "profiles.png"))
+    stationPlot(case, plt, PROFILES, "profiles.png",
+                lambda ax, d, twin, name: ax.plot(d[1], 1e3 * d[0], "s--" if twin else "o-", ms=3, label=name),
+                "U_x [m/s] (mean, last half)", "y [mm]", 3)
+
+
+def heightPlot(case, plt):
+    """heights.png: the water height at each station against time, every run."""
+    stationPlot(case, plt, HEIGHTS, "heights.png",
+                lambda ax, d, twin, name: ax.plot(d[0], 1e3 * d[1], "--" if twin else "-", lw=0.8, label=name),
+                "t [s]", "water height [mm]", 3.2)
 
 
 def main(argv):
@@ -454,16 +535,26 @@ def main(argv):
     plot = "--no-plot" not in args
     test = "--test" in args
     args = [a for a in args if a not in ("--no-plot", "--test")]
+    referenceOut = None
+    if "--write-reference" in args:
+        i = args.index("--write-reference")
+        if i + 1 >= len(args):
+            print(__doc__)
+            return 1
+        referenceOut = args[i + 1]
+        del args[i:i + 2]
     if len(args) < 2:
         print(__doc__)
         return 1
     case, runs = args[0], args[1:]
-    rows, series, failures = [], {}, massFlowsSelfCheck() if test else []
+    rows, series, failures = [], {}, massFlowsSelfCheck() + referenceSelfCheck() if test else []
     for run in runs:
         row, s, f = analyse(case, run, plot)
         rows.append(row)
         series[row["run"]] = s
         failures += f
+        if referenceOut and row.get("solver") == "interFoam" and not isReference(run):
+            writeReference(referenceOut, row, s)
     sphFields.writeValidation(case, rows)
     writeComparison(case, rows)
     if plot:

@@ -396,7 +396,7 @@ PIMPLE
     momentumPredictor no;
     nOuterCorrectors 1;
     nCorrectors     3;
-    nNonOrthogonalCorrectors 1;
+    nNonOrthogonalCorrectors 0;
 }
 
 relaxationFactors { equations { ".*" 1; } }
