@@ -169,11 +169,16 @@ def pipePicture(case, name, points, L, D, title, **style):
     plt.close(fig)
 
 
-def lastHalfTimes(setDir):
-    """The sampled time directories of a set, in the run's last half."""
+def sampledTimes(setDir):
+    """The sampled time directories of a set, in time order."""
     if not os.path.isdir(setDir):
         return []
-    times = sorted((d for d in os.listdir(setDir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+    return sorted((d for d in os.listdir(setDir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+
+
+def lastHalfTimes(setDir):
+    """The sampled time directories of a set, in the run's last half."""
+    times = sampledTimes(setDir)
     return [t for t in times if float(t) >= 0.5 * float(times[-1])] if times else []
 
 
@@ -222,11 +227,8 @@ def stationWaterHeights(run, D):
     the Shepard-interpolated phase index, oil 1; interFoam: alpha.water),
     at every sampled time. {mm: (times, heights)}."""
     sdir = os.path.join(run, "postProcessing", "stations")
-    if not os.path.isdir(sdir):
-        return {}
-    times = sorted((d for d in os.listdir(sdir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
     out = {}
-    for tp in times:
+    for tp in sampledTimes(sdir):
         for f in glob.glob(os.path.join(sdir, tp, "x*_*.xy")):
             m = re.match(r"x(\d+)_(phase|alpha\.water)\.xy", os.path.basename(f))
             if not m:
