@@ -2,7 +2,7 @@
 # applications and fails when the error against the exact solution exceeds
 # the tutorial's own bound (the instability tutorials: both models reach the
 # end time and the instability grows).
-foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase multiphase/rayleighTaylor multiphase/kelvinHelmholtz
+foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shearWave multiphase/rayleighTaylor multiphase/kelvinHelmholtz
              openBoundaries/poiseuilleInletOutlet openBoundaries/oilWaterPipe)
     string(REPLACE "/" "_" name ${case})
     add_test(NAME tutorial_${name}
