@@ -186,6 +186,27 @@ TEST_F(SolverCaseTest, malformedSchemesLeaveResultsUntouched)
     EXPECT_EQ(before.size(), edited.size());
 }
 
+TEST_F(SolverCaseTest, backgroundPressureNamesWhatItCannotBeCombinedWith)
+{
+    const std::string background = "backgroundPressure { type hydrostatic; referenceDensity 750; }\n";
+    write("system/sphSchemes", schemes() + background);
+    const auto before = snapshot(dir);
+    Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("FOAM FATAL IO ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("needs boundary { type dynamic; }"), std::string::npos) << r.output;
+    // dynamic walls, but g along the periodic x
+    std::string dynamic = schemes();
+    dynamic.replace(dynamic.find("type noSlip;"), 12, "type dynamic;");
+    write("system/sphSchemes", dynamic + background);
+    write("constant/g", "FoamFile { object g; }\ndimensions [0 1 -2 0 0 0 0];\nvalue (1 -9.81 0);\n");
+    r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("keyword: referenceDensity"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("periodic direction x"), std::string::npos) << r.output;
+    EXPECT_EQ(before.size(), snapshot(dir).size());
+}
+
 TEST_F(SolverCaseTest, missingSemicolonInControlDict)
 {
     write("system/controlDict", controlDict(0.02, 0.01).replace(controlDict(0.02, 0.01).find("maxCo 0.2;"), 10, "maxCo 0.2\n"));

@@ -60,6 +60,36 @@ ParticleFields stratifiedTank(const SolverSettings& s, double dp, double W, doub
     return f;
 }
 
+// The 1:2 tank's settings: 0.2 m x 0.2 m, dp 0.01 m, g = 9.81 m/s^2 down,
+// 500 over 1000 kg/m^3, c0 fifteen times sqrt(g H).
+const double tankDp = 0.01, tankH = 0.2, tankW = 0.2;
+
+SolverSettings stratifiedTankSettings(bool shifting, bool variableH)
+{
+    SolverSettings s = multiphaseSettings(shifting, variableH, 1.3 * tankDp);
+    s.g = Vector(0, -9.81, 0);
+    const double c0 = 10 * std::sqrt(9.81 * tankH) * 1.5;
+    const double B = c0 * c0 * 1000 / 7;
+    s.phases.n = 2;
+    s.phases.phase[0] = phaseWithB(500, 7, B, 0.1);
+    s.phases.phase[1] = phaseWithB(1000, 7, B, 0.1);
+    s.phaseNames = {"light", "heavy"};
+    return s;
+}
+
+// The tank's largest fluid speed over 1 s, in units of sqrt(g H).
+double peakSpeedOverOneSecond(const SolverSettings& s)
+{
+    SPHSystem sys(stratifiedTank(s, tankDp, tankW, tankH), s);
+    double uPeak = 0;
+    for (int k = 0; k < 10; ++k)
+    {
+        run(sys, 0.1);
+        uPeak = std::max(uPeak, maxFluidSpeed(sys.fields()));
+    }
+    return uPeak / std::sqrt(9.81 * tankH);
+}
+
 } // namespace
 
 class MultiphaseMomentum : public ::testing::TestWithParam<std::tuple<bool, bool, TimeScheme>>
@@ -120,29 +150,36 @@ class StratifiedTank : public ::testing::TestWithParam<std::tuple<bool, bool, do
 
 TEST_P(StratifiedTank, staysStill)
 {
-    const double dp = 0.01, H = 0.2, W = 0.2;
-    SolverSettings s = multiphaseSettings(std::get<0>(GetParam()), std::get<1>(GetParam()), 1.3 * dp);
-    s.g = Vector(0, -9.81, 0);
-    const double c0 = 10 * std::sqrt(9.81 * H) * 1.5;
-    const double B = c0 * c0 * 1000 / 7;
-    s.phases.n = 2;
-    s.phases.phase[0] = phaseWithB(500, 7, B, 0.1);
-    s.phases.phase[1] = phaseWithB(1000, 7, B, 0.1);
-    s.phaseNames = {"light", "heavy"};
-    SPHSystem sys(stratifiedTank(s, dp, W, H), s);
-    const double uRef = std::sqrt(9.81 * H);
-    double uPeak = 0;
-    for (int k = 0; k < 10; ++k)
-    {
-        run(sys, 0.1);
-        uPeak = std::max(uPeak, maxFluidSpeed(sys.fields()));
-    }
-    EXPECT_LT(uPeak, std::get<2>(GetParam()) * uRef) << "peak speed " << uPeak / uRef << " sqrt(g H)";
+    const SolverSettings s = stratifiedTankSettings(std::get<0>(GetParam()), std::get<1>(GetParam()));
+    const double peak = peakSpeedOverOneSecond(s);
+    EXPECT_LT(peak, std::get<2>(GetParam())) << "peak speed " << peak << " sqrt(g H)";
 }
 
 INSTANTIATE_TEST_SUITE_P(Solver, StratifiedTank,
                          ::testing::Values(std::make_tuple(true, false, 0.002), std::make_tuple(false, true, 0.01),
                                            std::make_tuple(true, true, 0.01)));
+
+// The same tank with a hydrostatic background split off the momentum
+// equation's pressure (BackgroundPressure.H), at the upper (light) phase's
+// density: the pair terms see p - p_b (0 in the light layer, up to 490 Pa
+// at the bottom, instead of 0 to 1,470 Pa), each fluid particle gets
+// -(rhoRef / rho) g besides g. Still to the same bound as without it; a
+// wrong sign or a missing term would accelerate the fluid by g or more.
+// (At the mean density, 750, p - p_b is negative in the light layer, down
+// to -245 Pa, and the tank's spurious motion grew to 1 % of sqrt(g H):
+// particles under tension.)
+TEST(BackgroundPressure, keepsAStratifiedTankStill)
+{
+    SolverSettings s = stratifiedTankSettings(false, false);
+    s.features.momentum = MomentumChoice::standard;
+    s.backgroundPressure = true;
+    s.background.rhoRef = 500;
+    s.background.origin = Vector(0, tankH, 0);
+    s.background.g = s.g;
+    EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.1, 0, 0)), 500 * 9.81 * tankH, 1e-9);
+    const double peak = peakSpeedOverOneSecond(s);
+    EXPECT_LT(peak, 0.002) << "peak speed " << peak << " sqrt(g H)";
+}
 
 class WaterAirTank : public ::testing::TestWithParam<bool>
 {

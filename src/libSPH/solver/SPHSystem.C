@@ -96,7 +96,19 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
         evaluator_->wallState(cells_, x, in, phases, k, w);
     }
     RateOutputs out{ace_.data(), arho_.data(), sigma_.data()};
-    evaluator_->rates(cells_, x, in, phases, k, out);
+    RateInputs momentumIn = in;
+    if (settings_.backgroundPressure)
+    {
+        pGauge_.resize(f_.size());
+#pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i)
+        {
+            const auto s = static_cast<std::size_t>(i);
+            pGauge_[s] = p_[s] - backgroundPressureAt(settings_.background, x[s]);
+        }
+        momentumIn.p = pGauge_.data();
+    }
+    evaluator_->rates(cells_, x, momentumIn, phases, k, out);
     if (settings_.surfaceTension)
     {
         colourGradient_.resize(f_.size());
@@ -108,9 +120,14 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
     {
-        if (f_.kind[static_cast<std::size_t>(i)] == static_cast<int>(ParticleKind::fluid))
+        const auto s = static_cast<std::size_t>(i);
+        if (f_.kind[s] == static_cast<int>(ParticleKind::fluid))
         {
-            ace_[static_cast<std::size_t>(i)] += body;
+            ace_[s] += body;
+            if (settings_.backgroundPressure)
+            {
+                ace_[s] += backgroundPressureAcceleration(settings_.background, rho[s]);
+            }
         }
     }
 }

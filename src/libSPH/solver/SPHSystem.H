@@ -83,6 +83,7 @@ private:
 
     // scratch for an evaluation
     std::vector<double> p_, c_;
+    std::vector<double> pGauge_;  // p - p_b (backgroundPressure)
     std::vector<Vector> uViscous_, ace_;
     std::vector<double> arho_, sigma_;
     // multiphase model scratch

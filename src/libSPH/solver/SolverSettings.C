@@ -126,6 +126,34 @@ static void readOpenBoundaryZones(const std::string& caseDir, SolverSettings& s)
     s.openBoundaryNames = set.names;
 }
 
+// What the background pressure cannot be combined with: the no-slip walls'
+// and the open boundaries' extrapolations of the fluid pressure take the whole
+// pressure (not its departure from p_b), and along a periodic direction of g
+// p_b would jump at the period.
+static void checkBackgroundPressure(const Dictionary& d, SolverSettings& s)
+{
+    if (s.features.boundary != BoundaryChoice::dynamic)
+    {
+        d.fatal("type", "backgroundPressure needs boundary { type dynamic; }: the noSlip walls extrapolate the whole "
+                        "fluid pressure");
+    }
+    if (!s.openBoundaries.empty())
+    {
+        d.fatal("type", "backgroundPressure does not work with open boundaries (constant/openBoundaries): their "
+                        "buffers extrapolate the whole fluid pressure");
+    }
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a)
+    {
+        if (s.periodic.periodic[static_cast<std::size_t>(a)] && s.background.rhoRef > 0 && std::abs(s.g[a]) > 0)
+        {
+            d.fatal("referenceDensity", std::string("backgroundPressure: g has a component along the periodic direction ")
+                                            + axes[a] + ", where a hydrostatic background would jump at the period");
+        }
+    }
+    s.background.g = s.g;
+}
+
 SolverSettings SolverSettings::read(const std::string& caseDir, const PhaseProperties& phaseProperties)
 {
     SolverSettings s;
@@ -170,6 +198,18 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     }
     const Dictionary& bnd = schemes.subDict("boundary");
     s.features.boundary = choose<BoundaryChoice>(bnd, "type", {"dynamic", "noSlip"}, "dynamic");
+    const Dictionary* background = schemes.findDict("backgroundPressure");
+    if (background)
+    {
+        s.backgroundPressure = background->getChoiceOrDefault("type", {"none", "hydrostatic"}, "none") == "hydrostatic";
+        if (s.backgroundPressure)
+        {
+            s.background.level = background->getOrDefault<double>("level", 0);
+            s.background.rhoRef = background->getCheck<double>(
+                "referenceDensity", [](const double& v) { return v >= 0; }, "zero or positive (kg/m^3)");
+            s.background.origin = background->getOrDefault<Vector>("origin", Vector());
+        }
+    }
     readDistributionModels(schemes, s);
     reportUnusedKeys(std::cout, schemes);
     reportUnusedKeys(std::cout, phaseProperties.dict());
@@ -247,6 +287,10 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
                                                         "defines only one");
     }
     readOpenBoundaryZones(caseDir, s);
+    if (s.backgroundPressure)
+    {
+        checkBackgroundPressure(*background, s);
+    }
     return s;
 }
 
@@ -274,6 +318,17 @@ void SolverSettings::print(std::ostream& os) const
        << '\n'
        << "    neighbourList     " << (neighbourList ? "yes (the CUDA backend's pair loops walk lists)" : "no")
        << '\n'
+       << "    backgroundPressure ";
+    if (backgroundPressure)
+    {
+        os << "hydrostatic, p_b = " << background.level << " + " << background.rhoRef << " g.(x - (" << background.origin.x << " "
+           << background.origin.y << " " << background.origin.z << ")) split off the momentum equation's pressure";
+    }
+    else
+    {
+        os << "none";
+    }
+    os << '\n'
        << "    shifting          ";
     if (shifting)
     {

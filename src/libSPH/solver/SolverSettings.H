@@ -3,6 +3,7 @@
 // (numerics, selected by keyword), constant/phaseProperties, constant/g,
 // the optional constant/bodyForce and constant/openBoundaries, and
 // constant/domain (from sphParticles).
+#include "BackgroundPressure.H"
 #include "CellList.H"
 #include "Dictionary.H"
 #include "InteractionFeatures.H"
@@ -45,6 +46,11 @@ struct SolverSettings
 
     Vector g;
     Vector bodyForce;
+
+    // A hydrostatic background split off the momentum equation's pressure
+    // (BackgroundPressure.H): an option the paper does not have.
+    bool backgroundPressure = false;
+    BackgroundPressure background;
 
     // constant/domain
     int dimensions = 2;

@@ -103,6 +103,26 @@ __global__ void bodyForceKernel(int n, const int* kind, Vector body, Vector* ace
     }
 }
 
+// backgroundPressure: the pressure the pair terms see, p - p_b(x) ...
+__global__ void gaugePressureKernel(int n, const Vector* x, const double* p, BackgroundPressure b, double* pGauge)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        pGauge[i] = p[i] - backgroundPressureAt(b, x[i]);
+    }
+}
+
+// ... and -grad p_b / rho on the fluid particles.
+__global__ void backgroundAccelerationKernel(int n, const int* kind, const double* rho, BackgroundPressure b, Vector* ace)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n && isFluidKind(kind[i]))
+    {
+        ace[i] += backgroundPressureAcceleration(b, rho[i]);
+    }
+}
+
 __global__ void smoothingLengthKernel(int n, const int* kind, const double* rhoHat, SmoothingLengthCoefficients c,
                                       double logG, double h0, double* h)
 {
@@ -540,6 +560,7 @@ private:
     bool listsOn_ = false;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
+    DeviceArray<double> pGauge_;  // p - p_b (backgroundPressure)
     DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_;
     DeviceArray<Vector> xHalf_, uHalf_, xNew_, uNew_;
     DeviceArray<double> rhoHalf_, rhoNew_;
@@ -912,7 +933,15 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
     {
         evaluator_->wallState(grid_, in, phases, k, WallOutputs{p_.data(), rho, uViscous_.data()});
     }
-    evaluator_->rates(grid_, in, phases, k, RateOutputs{ace_.data(), arho_.data(), sigma_.data()});
+    RateInputs momentumIn = in;
+    if (settings_.backgroundPressure)
+    {
+        pGauge_.resize(n_);
+        gaugePressureKernel<<<blocks(n_), block>>>(ni_, x, p_.data(), settings_.background, pGauge_.data());
+        cudaCheck(cudaGetLastError(), "gauge pressure kernel");
+        momentumIn.p = pGauge_.data();
+    }
+    evaluator_->rates(grid_, momentumIn, phases, k, RateOutputs{ace_.data(), arho_.data(), sigma_.data()});
     if (settings_.surfaceTension)
     {
         colourGradient_.resize(n_);
@@ -921,6 +950,11 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
     }
     bodyForceKernel<<<blocks(n_), block>>>(ni_, kind_.data(), settings_.g + settings_.bodyForce, ace_.data());
     cudaCheck(cudaGetLastError(), "body force kernel");
+    if (settings_.backgroundPressure)
+    {
+        backgroundAccelerationKernel<<<blocks(n_), block>>>(ni_, kind_.data(), rho, settings_.background, ace_.data());
+        cudaCheck(cudaGetLastError(), "background pressure kernel");
+    }
     timer_->mark(PhaseTimer::interactions);
 }
 
