@@ -123,6 +123,29 @@ TEST(PhysicsTerms, densityDiffusionMovesTowardsTheNeighbour)
     EXPECT_NEAR(hydrostaticDensityDifference(1000, 1e5, 7, -9.81 * 0.01), 1000 * (std::pow(1 - 1000 * 9.81 * 0.01 / 1e5, 1.0 / 7) - 1), 1e-12);
 }
 
+// The series that stands in for the pow near x = 0 and the pow beyond it
+// both give Tait's density difference, on either side of the switch, for
+// water (gamma 7) and air (gamma 1.4), in double and in float (the
+// reference through log1p and expm1: pow(1 + x, a) - 1 loses the digits
+// that rounding 1 + x drops, 4e-5 of the result in float at x = 0.01).
+TEST(PhysicsTerms, hydrostaticDensityDifferenceFollowsTaitAcrossTheSeriesSwitch)
+{
+    for (const double gamma : {7.0, 1.4})
+    {
+        for (const double x : {-0.5, -0.0101, -0.0099, -1e-3, -1e-6, 0.0, 2e-5, 0.004, 0.0099, 0.0101, 0.3})
+        {
+            const double rho0 = 1000, B = 2e5, gDotR = x * B / rho0;
+            const double exact = rho0 * std::expm1(std::log1p(x) / gamma);
+            const double scale = rho0 * std::abs(x) / gamma;
+            EXPECT_NEAR(hydrostaticDensityDifference(rho0, B, gamma, gDotR), exact, 2e-11 * scale + 1e-300)
+                << "gamma " << gamma << ", x " << x;
+            EXPECT_NEAR(hydrostaticDensityDifference<float>(float(rho0), float(B), float(gamma), float(gDotR)), exact,
+                        1e-6 * scale + 1e-30)
+                << "float, gamma " << gamma << ", x " << x;
+        }
+    }
+}
+
 TEST(CellList, periodicImagesGiveEveryParticleTheSameNeighbours)
 {
     const double dp = 0.1, h = 1.3 * dp;

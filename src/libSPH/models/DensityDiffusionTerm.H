@@ -28,7 +28,17 @@ template<class Real = double>
 SPH_HD inline Real hydrostaticDensityDifference(NoDeduce<Real> rho0, NoDeduce<Real> B, NoDeduce<Real> gamma,
                                                NoDeduce<Real> gDotRji)
 {
-    return rho0 * (std::pow(1 + rho0 * gDotRji / B, 1 / gamma) - 1);
+    const Real x = rho0 * gDotRji / B;
+    const Real a = 1 / gamma;
+    // |x| = gamma g.r / c0^2 is about 1e-3 for neighbours in a weakly
+    // compressible fluid: the binomial series to x^5 (truncation below
+    // 2e-11 of the result for |x| < 0.01) replaces a pow per pair, 18 % of
+    // a laminar step's time (doc/performance.md).
+    if (std::abs(x) < Real(0.01))
+    {
+        return rho0 * a * x * (1 + (a - 1) / 2 * x * (1 + (a - 2) / 3 * x * (1 + (a - 3) / 4 * x * (1 + (a - 4) / 5 * x))));
+    }
+    return rho0 * std::expm1(a * std::log1p(x));   // pow(1 + x, a) - 1, without rounding 1 + x
 }
 
 } // namespace sph

@@ -73,10 +73,14 @@ class Geometry:
         self.D = par["D"]
         self.L = length
         self.dp = self.D / rows
-        self.wallLayers = 3
+        # Walls and inlet/outlet buffers as deep as the kernel support 2 h0
+        # (h0 = hByDp dp): 3 layers along the axis and 2 along the diagonal
+        # (2 sqrt(2) dp = 2.83 dp) at hByDp 1.3, 4 and 3 at hByDp 2.
+        support = 2 * par["hByDp"]
+        self.wallLayers = math.ceil(support - 1e-9)
         self.wallT = self.wallLayers * self.dp
-        self.layersAxis = 3                       # buffer depth 3 dp >= 2 h0 = 2.6 dp
-        self.layersDiagonal = 2                   # 2 sqrt(2) dp = 2.83 dp
+        self.layersAxis = self.wallLayers
+        self.layersDiagonal = math.ceil(support / math.sqrt(2) - 1e-9)
         self.depthAxis = self.layersAxis * self.dp
         self.depthDiagonal = self.layersDiagonal * math.sqrt(2) * self.dp
         s2 = math.sqrt(2)
@@ -100,7 +104,7 @@ class Geometry:
         return [self.A, self.B, self.at(s0, self.D / 2), self.at(s0, -self.D / 2)]
 
     def branchBand(self):
-        """The branch with its walls: 3 layers on either side, through the buffer."""
+        """The branch with its walls on either side, through the buffer."""
         s0 = self.sEnd - self.depthDiagonal
         s1 = self.D / 2 + self.wallT              # far enough to meet the pipe's top wall
         w = self.D / 2 + self.wallT
@@ -647,7 +651,7 @@ walls
 {
     walls
     {
-        // 3 layers around the pipe and the branch, along their buffers
+        // %d layers around the pipe and the branch, along their buffers
         shape
         {
             type        subtraction;
@@ -658,7 +662,7 @@ walls
     }
 }
 """ % (g(dp), rows, g(par["hByDp"]), vec((L, geo.top + dp)), vec((L, D)), polygon(geo.branch(0)), g(D), g(D), pOil,
-       pWater, vec((-geo.depthAxis, -geo.wallT)), vec((L + geo.depthAxis, D + geo.wallT)), polygon(band),
+       pWater, geo.wallLayers, vec((-geo.depthAxis, -geo.wallT)), vec((L + geo.depthAxis, D + geo.wallT)), polygon(band),
        vec((-geo.depthAxis - 1, 0)), vec((L + geo.depthAxis + 1, D)), polygon(geo.branch(geo.depthDiagonal))), meta)
 
     endTime = float(opts["--end-time"])
