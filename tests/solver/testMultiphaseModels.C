@@ -110,12 +110,42 @@ TEST(ParticleShifting, uniformLatticeHasNoGradientAndFullDivergence)
     const RateInputs in = L.inputs();
     std::vector<Vector> gradC(L.x.size());
     std::vector<double> divR(L.x.size());
-    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, gradC.data(), divR.data());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data()});
     for (std::size_t i = 0; i < L.x.size(); ++i)
     {
         EXPECT_NEAR(mag(gradC[i]), 0.0, 1e-9) << i;
         // div r = 2 up to the lattice's discretisation error (< 3 %)
         EXPECT_NEAR(divR[i], 2.0, 0.06) << i;
+    }
+}
+
+// correctVelocity: grad u from the shifting pass on a periodic shear wave
+// u_x = U sin(k y) is the exact U k cos(k y) in its d/dy column (within the
+// kernel's smoothing at k h = 0.34) and nothing elsewhere, and a shift dr
+// changes the velocity by (dr . grad) u.
+TEST(ParticleShifting, velocityGradientOfAShearWaveMovesTheVelocityWithTheShift)
+{
+    Lattice L(24, 0.01);
+    const double U = 0.5, k = 2 * M_PI / (24 * L.dp);
+    for (std::size_t i = 0; i < L.x.size(); ++i)
+    {
+        L.u[i] = Vector(U * std::sin(k * L.x[i].y), 0, 0);
+    }
+    const RateInputs in = L.inputs();
+    std::vector<Vector> gradC(L.x.size());
+    std::vector<double> divR(L.x.size());
+    std::vector<VelocityGradient> gradU(L.x.size());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data(), nullptr, gradU.data()});
+    for (std::size_t i = 0; i < L.x.size(); ++i)
+    {
+        const double exact = U * k * std::cos(k * L.x[i].y);
+        EXPECT_NEAR(gradU[i].y.x, exact, 0.05 * U * k) << i;
+        EXPECT_NEAR(mag(gradU[i].x), 0.0, 1e-9 * U * k) << i;
+        EXPECT_NEAR(gradU[i].y.y, 0.0, 1e-9 * U * k) << i;
+        const Vector dr(0.3 * L.dp, 0.1 * L.dp, 0);
+        const Vector du = shiftedVelocityChange(dr, gradU[i]);
+        EXPECT_NEAR(du.x, 0.1 * L.dp * gradU[i].y.x, 1e-9 * L.dp * U * k) << i;
+        EXPECT_NEAR(du.y, 0.0, 1e-9 * L.dp * U * k) << i;
     }
 }
 
@@ -127,7 +157,7 @@ TEST(ParticleShifting, aDisplacedParticleIsPushedBackTowardsItsSite)
     const RateInputs in = L.inputs();
     std::vector<Vector> gradC(L.x.size());
     std::vector<double> divR(L.x.size());
-    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, gradC.data(), divR.data());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data()});
     ShiftingCoefficients k;
     const Vector dr = shiftingDisplacement(k, L.h[c], 1.0, 1e-3, gradC[c], divR[c]);
     const Vector offset(0.25 * L.dp, 0.1 * L.dp, 0);
@@ -170,7 +200,7 @@ TEST(ParticleShifting, iteratedShiftsEvenOutARandomlyPerturbedLattice)
     std::vector<double> divR(L.x.size());
     for (int it = 0; it < 60; ++it)
     {
-        shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, gradC.data(), divR.data());
+        shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data()});
         for (std::size_t i = 0; i < L.x.size(); ++i)
         {
             L.x[i] += shiftingDisplacement(k, L.h[i], 1.0, 0.01 * L.dp, gradC[i], divR[i]);
@@ -271,7 +301,7 @@ TEST(ParticleShifting, interfaceNormalPointsToTheOtherPhase)
     const RateInputs in = L.inputs();
     std::vector<Vector> gradC(L.x.size()), normal(L.x.size());
     std::vector<double> divR(L.x.size());
-    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, gradC.data(), divR.data(), normal.data());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data(), normal.data()});
     EXPECT_GT(normal[L.at(4, 5)].y, 0);   // phase 1 below y = 0.06: the other phase is above
     EXPECT_LT(normal[L.at(4, 6)].y, 0);
     EXPECT_NEAR(normal[L.at(4, 5)].x, 0, 1e-9);

@@ -18,6 +18,13 @@
 // carries particles into the other phase; with it the component along the
 // interface normal n_i = sum_j V_j [phase_j != phase_i] grad_i W_ij is
 // removed (as Mokos et al. 2017 do in multiphase DualSPHysics).
+// A second option the paper does not have (correctVelocity): a shifted
+// particle carries its velocity to its new place unchanged, which in a
+// sheared flow mixes the velocities of neighbouring layers like a
+// viscosity (the pipe's shifting tripled a shear wave's decay,
+// doc/validation.md); with it the velocity is corrected to first order,
+// u(r + dr) = u + (dr . grad) u (Xu et al. 2009, Lind et al. 2012), with
+// grad u = sum_j V_j (u_j - u_i) grad_i W_ij from the shifting pass.
 #include "Vector.H"
 
 namespace sph
@@ -41,12 +48,43 @@ SPH_HD inline double positionDivergenceTerm(double Vj, const Vector& rij, const 
     return -Vj * dot(rij, gradW);
 }
 
+// grad u of a particle as its three columns: x = d u / dx, and so on.
+struct VelocityGradient
+{
+    Vector x, y, z;
+};
+
+// One neighbour's part of grad u_i: V_j (u_j - u_i) grad_i W_ij, by column.
+SPH_HD inline void addVelocityGradientTerm(VelocityGradient& g, double Vj, const Vector& uji, const Vector& gradW)
+{
+    g.x += (Vj * gradW.x) * uji;
+    g.y += (Vj * gradW.y) * uji;
+    g.z += (Vj * gradW.z) * uji;
+}
+
+// The change of a particle's velocity when it is shifted by dr: (dr . grad) u.
+SPH_HD inline Vector shiftedVelocityChange(const Vector& dr, const VelocityGradient& g)
+{
+    return dr.x * g.x + dr.y * g.y + dr.z * g.z;
+}
+
 struct ShiftingCoefficients
 {
     double A = 2;                       // -K of eq. 14
     double maxDisplacement = 0.1;       // in units of h
     double freeSurfaceThreshold = 1.5;  // on div r (2-D; 2.75 in 3-D)
     bool tangentialAtInterface = false;
+    bool correctVelocity = false;
+};
+
+// What the shifting pass writes per particle; a null pointer is not written
+// (normal: the tangential option only; gradU: correctVelocity only).
+struct ShiftingOutputs
+{
+    Vector* gradC = nullptr;
+    double* divR = nullptr;
+    Vector* normal = nullptr;
+    VelocityGradient* gradU = nullptr;
 };
 
 // Eq. 14: the shift of particle i over a step dt; normal: n_i (zero away

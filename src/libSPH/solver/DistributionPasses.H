@@ -47,23 +47,18 @@ void pilotDensityPass(const CellList& cells, const std::vector<Vector>& x, const
 }
 
 // gradC[i] and divR[i] for every fluid particle, with the pair mean h;
-// normal[i] (when not null): the interface normal towards the other phase.
+// where not null, the interface normal towards the other phase and grad u.
 template<class K>
 void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
-                          Vector* gradC, double* divR, Vector* normal = nullptr)
+                          const ShiftingOutputs& out)
 {
     const PackedParticle* P = packParticles(x, in);
     const NeighbourGrid grid = cells.view();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, P, hMax, normal != nullptr);
-        gradC[i] = s.gradC;
-        divR[i] = s.divR;
-        if (normal)
-        {
-            normal[i] = s.normal;
-        }
+        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr),
+                              out);
     }
 }
 

@@ -205,13 +205,15 @@ struct ShiftingGradient
     Vector gradC;
     double divR = 0;
     Vector normal;  // towards the other phase
+    VelocityGradient gradU;
 };
 
-// Shifting: grad C (eq. 16), div r and the interface normal of fluid
-// particle i with the pair mean h; zeros for the others.
+// Shifting: grad C (eq. 16), div r, the interface normal and grad u (from
+// every neighbour, walls at their velocity) of fluid particle i with the
+// pair mean h; zeros for the others.
 template<class K>
 SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax,
-                                           bool withNormal)
+                                           bool withNormal, bool withVelocityGradient)
 {
     ShiftingGradient s;
     const PackedParticle self = P[i];
@@ -235,8 +237,27 @@ SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, con
         {
             s.normal += interfaceNormalTerm(Vj, isFluidKind(pj.kind) && pj.phase != self.phase, gradW);
         }
+        if (withVelocityGradient)
+        {
+            addVelocityGradientTerm(s.gradU, Vj, pj.u - self.u, gradW);
+        }
     });
     return s;
+}
+
+// Writes particle i's shifting quantities into the outputs that are not null.
+SPH_HD inline void storeShiftingGradient(int i, const ShiftingGradient& s, const ShiftingOutputs& out)
+{
+    out.gradC[i] = s.gradC;
+    out.divR[i] = s.divR;
+    if (out.normal)
+    {
+        out.normal[i] = s.normal;
+    }
+    if (out.gradU)
+    {
+        out.gradU[i] = s.gradU;
+    }
 }
 
 // Surface tension, first pass: the colour gradient n_i (SurfaceTension.H)

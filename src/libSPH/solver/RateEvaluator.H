@@ -6,6 +6,7 @@
 #include "InteractionFeatures.H"
 #include "OpenBoundaryZone.H"
 #include "ParticleRates.H"
+#include "ParticleShifting.H"
 
 #include <memory>
 #include <string>
@@ -34,9 +35,9 @@ public:
                               double* rhoHat) const = 0;
 
     // Shifting: grad C (eq. 16) and div r of the fluid particles, and the
-    // interface normal when normal is not null.
+    // interface normal and grad u where their outputs are not null.
     virtual void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
-                                  double hMax, Vector* gradC, double* divR, Vector* normal) const = 0;
+                                  double hMax, const ShiftingOutputs& out) const = 0;
 
     // Open boundaries: rho and U of the buffer particles (zoneOf[i] >= 0),
     // extrapolated from the fluid (in.p must hold the pressures).

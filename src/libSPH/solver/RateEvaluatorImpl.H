@@ -46,9 +46,9 @@ public:
     }
 
     void shiftingGradient(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
-                          Vector* gradC, double* divR, Vector* normal) const override
+                          const ShiftingOutputs& out) const override
     {
-        shiftingGradientPass<K>(cells, x, in, hMax, gradC, divR, normal);
+        shiftingGradientPass<K>(cells, x, in, hMax, out);
     }
 
     void bufferState(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,

@@ -251,9 +251,17 @@ void SPHSystem::shiftingGradient()
     gradC_.resize(f_.size());
     divR_.resize(f_.size());
     const bool tangential = settings_.shiftingCoeffs.tangentialAtInterface;
+    const bool correct = settings_.shiftingCoeffs.correctVelocity;
     interfaceNormal_.resize(tangential ? f_.size() : 0);
-    evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_, gradC_.data(), divR_.data(),
-                                 tangential ? interfaceNormal_.data() : nullptr);
+    gradU_.resize(correct ? f_.size() : 0);
+    evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_,
+                                 {gradC_.data(), divR_.data(), tangential ? interfaceNormal_.data() : nullptr,
+                                  correct ? gradU_.data() : nullptr});
+}
+
+Vector SPHSystem::shiftVelocityChange(std::size_t s, const Vector& dr) const
+{
+    return gradU_.empty() ? Vector() : shiftedVelocityChange(dr, gradU_[s]);
 }
 
 Vector SPHSystem::shift(std::size_t s, double dt) const
@@ -346,11 +354,12 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
+        const Vector dr = shift(s, dt);
         const ParticleUpdate r = symplecticCorrector(f_.kind[s], dynamicWalls, dt, phases[f_.phase[s]].rho0,
                                                      f_.position[s], f_.U[s], f_.rho[s], rhoHalf_[s], ace_[s], arho_[s],
-                                                     shift(s, dt), settings_.periodic);
+                                                     dr, settings_.periodic);
         xNew_[s] = r.x;
-        uNew_[s] = r.u;
+        uNew_[s] = r.u + shiftVelocityChange(s, dr);
         rhoNew_[s] = r.rho;
     }
     acceptNewState(nullptr, nullptr);
@@ -375,11 +384,12 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     for (int i = 0; i < n; ++i)
     {
         const std::size_t s = static_cast<std::size_t>(i);
+        const Vector dr = shift(s, dt);
         const ParticleUpdate r = verletUpdate(f_.kind[s], dynamicWalls, euler, dt, phases[f_.phase[s]].rho0,
                                               f_.position[s], f_.U[s], f_.rho[s], uPrev[s], rhoPrev[s], ace_[s],
-                                              arho_[s], shift(s, dt), settings_.periodic);
+                                              arho_[s], dr, settings_.periodic);
         xNew_[s] = r.x;
-        uNew_[s] = r.u;
+        uNew_[s] = r.u + shiftVelocityChange(s, dr);
         rhoNew_[s] = r.rho;
     }
     acceptNewState(&uPrev, &rhoPrev);

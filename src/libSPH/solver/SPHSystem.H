@@ -62,6 +62,8 @@ private:
     void shiftingGradient();
     // Eq. 15's extra term for particle s over a step dt (zero without shifting).
     Vector shift(std::size_t s, double dt) const;
+    // The velocity change that goes with a shift dr (zero without correctVelocity).
+    Vector shiftVelocityChange(std::size_t s, const Vector& dr) const;
     void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
     StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
@@ -89,6 +91,7 @@ private:
     // multiphase model scratch
     std::vector<double> rhoHat_, divR_;
     std::vector<Vector> gradC_, interfaceNormal_;
+    std::vector<VelocityGradient> gradU_;
     std::vector<Vector> colourGradient_;  // surface tension
     // scratch for the schemes
     std::vector<Vector> xHalf_, uHalf_, xNew_, uNew_;

@@ -63,6 +63,7 @@ static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
             k.freeSurfaceThreshold = d->getCheckOrDefault<double>(
                 "freeSurfaceThreshold", -1, [](const double& v) { return v >= 0 && v <= 3; }, "between 0 and 3");
             k.tangentialAtInterface = d->getChoiceOrDefault("interface", {"none", "tangential"}, "none") == "tangential";
+            k.correctVelocity = d->getOrDefault<bool>("correctVelocity", false);
         }
     }
     if (const Dictionary* d = schemes.findDict("surfaceTension"))
@@ -334,7 +335,8 @@ void SolverSettings::print(std::ostream& os) const
     {
         os << "fickian (eqs. 14-16), coefficient " << shiftingCoeffs.A << ", maxDisplacement "
            << shiftingCoeffs.maxDisplacement << " h, freeSurfaceThreshold " << shiftingCoeffs.freeSurfaceThreshold
-           << (shiftingCoeffs.tangentialAtInterface ? ", tangential at interfaces" : "");
+           << (shiftingCoeffs.tangentialAtInterface ? ", tangential at interfaces" : "")
+           << (shiftingCoeffs.correctVelocity ? ", velocity corrected to the new place" : "");
     }
     else
     {

@@ -7,6 +7,7 @@
 #include "InteractionFeatures.H"
 #include "NeighbourGrid.H"
 #include "OpenBoundaryZone.H"
+#include "ParticleShifting.H"
 #include "ParticleRates.H"
 
 #include <memory>
@@ -27,8 +28,8 @@ public:
     virtual void rates(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases,
                        const RateCoefficients& k, const RateOutputs& out) const = 0;
     virtual void pilotDensity(const NeighbourGrid& grid, const RateInputs& in, double h0, double* rhoHat) const = 0;
-    virtual void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax, Vector* gradC,
-                                  double* divR, Vector* normal) const = 0;
+    virtual void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax,
+                                  const ShiftingOutputs& out) const = 0;
     // Surface tension: ace[i] += its acceleration; normal: scratch (in.n).
     virtual void surfaceTension(const NeighbourGrid& grid, const RateInputs& in, double hMax, double sigma,
                                 Vector* normal, Vector* ace) const = 0;

@@ -64,18 +64,13 @@ __global__ void pilotDensityKernel(int n, NeighbourGrid grid, const PackedPartic
 
 template<class K>
 __global__ void shiftingGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax,
-                                       Vector* gradC, double* divR, Vector* normal)
+                                       ShiftingOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
     {
-        const ShiftingGradient s = shiftingGradientOf<K>(i, grid, P, hMax, normal != nullptr);
-        gradC[i] = s.gradC;
-        divR[i] = s.divR;
-        if (normal)
-        {
-            normal[i] = s.normal;
-        }
+        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr),
+                              out);
     }
 }
 
@@ -152,11 +147,11 @@ public:
         cudaCheck(cudaGetLastError(), "pilot density kernel");
     }
 
-    void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax, Vector* gradC, double* divR,
-                          Vector* normal) const override
+    void shiftingGradient(const NeighbourGrid& grid, const RateInputs& in, double hMax,
+                          const ShiftingOutputs& out) const override
     {
         shiftingGradientKernel<K><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), hMax,
-                                                                                           gradC, divR, normal);
+                                                                                           out);
         cudaCheck(cudaGetLastError(), "shifting gradient kernel");
     }
 

@@ -140,6 +140,7 @@ struct ShiftInputs
     const Vector* gradC = nullptr;
     const double* divR = nullptr;
     const Vector* normal = nullptr;  // null without the tangential option
+    const VelocityGradient* gradU = nullptr;  // null without correctVelocity
 };
 
 __device__ Vector particleShift(const ShiftInputs& s, int i, bool fluid, double h, const Vector& u, double dt)
@@ -149,6 +150,11 @@ __device__ Vector particleShift(const ShiftInputs& s, int i, bool fluid, double 
         return Vector();
     }
     return shiftingDisplacement(s.coeffs, h, mag(u), dt, s.gradC[i], s.divR[i], s.normal ? s.normal[i] : Vector());
+}
+
+__device__ Vector particleShiftVelocityChange(const ShiftInputs& s, int i, const Vector& dr)
+{
+    return s.gradU ? shiftedVelocityChange(dr, s.gradU[i]) : Vector();
 }
 
 struct State
@@ -198,11 +204,11 @@ __global__ void correctorKernel(int n, bool dynamicWalls, double dt, ConstState 
     if (i < n)
     {
         const bool fluid = isFluidKind(kind[i]);
+        const Vector dr = particleShift(shift, i, fluid, h[i], s.u[i], dt);
         const ParticleUpdate r = symplecticCorrector(kind[i], dynamicWalls, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
-                                                     s.rho[i], rhoHalf[i], ace[i], arho[i],
-                                                     particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
+                                                     s.rho[i], rhoHalf[i], ace[i], arho[i], dr, box);
         out.x[i] = r.x;
-        out.u[i] = r.u;
+        out.u[i] = r.u + particleShiftVelocityChange(shift, i, dr);
         out.rho[i] = r.rho;
     }
 }
@@ -216,11 +222,11 @@ __global__ void verletKernel(int n, bool dynamicWalls, bool euler, double dt, Co
     if (i < n)
     {
         const bool fluid = isFluidKind(kind[i]);
+        const Vector dr = particleShift(shift, i, fluid, h[i], s.u[i], dt);
         const ParticleUpdate r = verletUpdate(kind[i], dynamicWalls, euler, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
-                                              s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i],
-                                              particleShift(shift, i, fluid, h[i], s.u[i], dt), box);
+                                              s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i], dr, box);
         out.x[i] = r.x;
-        out.u[i] = r.u;
+        out.u[i] = r.u + particleShiftVelocityChange(shift, i, dr);
         out.rho[i] = r.rho;
     }
 }
@@ -562,6 +568,7 @@ private:
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
     DeviceArray<double> pGauge_;  // p - p_b (backgroundPressure)
     DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_;
+    DeviceArray<VelocityGradient> gradU_;
     DeviceArray<Vector> xHalf_, uHalf_, xNew_, uNew_;
     DeviceArray<double> rhoHalf_, rhoNew_;
 
@@ -1009,9 +1016,12 @@ void CudaSystem::shiftingGradient()
     gradC_.resize(n_);
     divR_.resize(n_);
     const bool tangential = settings_.shiftingCoeffs.tangentialAtInterface;
+    const bool correct = settings_.shiftingCoeffs.correctVelocity;
     normal_.resize(tangential ? n_ : 0);
-    evaluator_->shiftingGradient(grid_, inputs(x_.data(), u_.data(), rho_.data()), hMax_, gradC_.data(), divR_.data(),
-                                 tangential ? normal_.data() : nullptr);
+    gradU_.resize(correct ? n_ : 0);
+    evaluator_->shiftingGradient(grid_, inputs(x_.data(), u_.data(), rho_.data()), hMax_,
+                                 {gradC_.data(), divR_.data(), tangential ? normal_.data() : nullptr,
+                                  correct ? gradU_.data() : nullptr});
     timer_->mark(PhaseTimer::interactions);
 }
 
@@ -1023,6 +1033,7 @@ ShiftInputs CudaSystem::shiftInputs() const
     s.gradC = gradC_.data();
     s.divR = divR_.data();
     s.normal = normal_.size() == n_ ? normal_.data() : nullptr;
+    s.gradU = gradU_.size() == n_ ? gradU_.data() : nullptr;
     return s;
 }
 
