@@ -54,8 +54,16 @@ def readParameters(path):
     for m in re.finditer(r"(\w+)\s*\{([^}]*)\}", text):
         cases[m.group(1)] = {k: v.strip('"') for k, v in re.findall(r"(\w+)\s+(\"[^\"]*\"|[^;\s]+)\s*;", m.group(2))}
     plain = re.sub(r"(\w+)\s*\{[^}]*\}", "", text)
-    par = {k: float(v) for k, v in re.findall(r"(\w+)\s+([^;\s]+)\s*;", plain)}
+    par = {k: number(v) for k, v in re.findall(r"(\w+)\s+([^;\s]+)\s*;", plain)}
     return par, cases
+
+
+def number(v):
+    """A number where the entry is one, else the word (yes/no)."""
+    try:
+        return float(v)
+    except ValueError:
+        return v
 
 
 def g(x):
@@ -558,10 +566,10 @@ momentum        multiphase;
 viscosity       %s
 densityDiffusion %s
 boundary        { type noSlip; }
-shifting        { type fickian; coefficient 2; maxDisplacement 0.1; }
+shifting        { type fickian; coefficient 2; maxDisplacement 0.1; correctVelocity %s; }   // caseParameters
 smoothingLength { type variable; k 1; epsilon 0.1; }
 surfaceTension  %s
-""" % (viscosity, diffusion, "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
+""" % (viscosity, diffusion, par.get("correctVelocity", "no"), "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
        else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters"), meta)
 
     # eq. 29 across each inlet: r from the inlet's centre line
