@@ -20,11 +20,12 @@
 // removed (as Mokos et al. 2017 do in multiphase DualSPHysics).
 // A second option the paper does not have (correctVelocity): a shifted
 // particle carries its velocity to its new place unchanged, which in a
-// sheared flow mixes the velocities of neighbouring layers like a
-// viscosity (the pipe's shifting tripled a shear wave's decay,
-// doc/validation.md); with it the velocity is corrected to first order,
-// u(r + dr) = u + (dr . grad) u (Xu et al. 2009, Lind et al. 2012), with
-// grad u = sum_j V_j (u_j - u_i) grad_i W_ij from the shifting pass.
+// sheared flow mixes the velocities of neighbouring layers; with it the
+// velocity is corrected to first order, u(r + dr) = u + (dr . grad) u
+// (Xu et al. 2009, Lind et al. 2012), with grad u = sum_j V_j (u_j - u_i)
+// grad_i W_ij from the shifting pass. Measured on a shear wave
+// (doc/validation.md): it helps at h = 2 dp, not at h = 1.3 dp, where the
+// shifting's damping has another cause.
 #include "Vector.H"
 
 namespace sph
