@@ -2,7 +2,8 @@
 # applications and fails when the error against the exact solution exceeds
 # the tutorial's own bound (the instability tutorials: both models reach the
 # end time and the instability grows).
-foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shearWave multiphase/rayleighTaylor multiphase/kelvinHelmholtz
+foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shearWave twoPhase/couetteStartup
+             multiphase/rayleighTaylor multiphase/kelvinHelmholtz
              openBoundaries/poiseuilleInletOutlet openBoundaries/oilWaterPipe)
     string(REPLACE "/" "_" name ${case})
     add_test(NAME tutorial_${name}
@@ -13,4 +14,12 @@ foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shear
     # barriers on shared cores); the solver tests cover the threaded loops.
     set_tests_properties(tutorial_${name} PROPERTIES LABELS tutorial TIMEOUT 600
                          ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
+
+# The analysis scripts' own tests: synthetic runs with known errors, so that
+# a tutorial's figures rest on a script that is itself checked.
+foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteStartup.py)
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME analysis_${name} COMMAND /usr/bin/python3 -B ${PROJECT_SOURCE_DIR}/tutorials/${script})
+    set_tests_properties(analysis_${name} PROPERTIES LABELS analysis TIMEOUT 120)
 endforeach()
