@@ -25,28 +25,19 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import foamdict   # noqa: E402
+import runTable   # noqa: E402
 
 seriesTerms = 5000     # the 1/n series converges at the rows (>= dp/2 from the walls) for t >= 50 ms
 
 
-def fail(msg):
-    print("couetteStartup.py: " + msg, file=sys.stderr)
-    sys.exit(1)
+fail = runTable.script_failure("couetteStartup.py")
 
 
 def parameters(run):
-    try:
-        spd = foamdict.read(os.path.join(run, "system", "sphParticlesDict"))
-        phases = foamdict.read(os.path.join(run, "constant", "phaseProperties"))
-        H = foamdict.scalar(spd, "H")
-        dp = foamdict.scalar(spd, "dp")
-        level = foamdict.scalar(spd, "pressureLevel")
-        hByDp = foamdict.scalar(spd, "hByDp")
-        U = foamdict.vector(spd, "walls.movingWall.U")[0]
-        nu = foamdict.scalar(phases, "water.nu")
-    except (OSError, KeyError, ValueError, IndexError, foamdict.FoamDictError) as e:
-        fail("%s: cannot read the set-up: %s" % (run, e))
-    return H, dp, level, hByDp, U, nu
+    return runTable.set_up(run, lambda spd, phases: (
+        foamdict.scalar(spd, "H"), foamdict.scalar(spd, "dp"), foamdict.scalar(spd, "pressureLevel"),
+        foamdict.scalar(spd, "hByDp"), foamdict.vector(spd, "walls.movingWall.U")[0],
+        foamdict.scalar(phases, "water.nu")), fail)
 
 
 def exact(y, t, H, U, nu):
@@ -57,22 +48,10 @@ def exact(y, t, H, U, nu):
 
 def profiles(run):
     """(t, y, u_x) of every sampled time after the start, in time order."""
-    base = os.path.join(run, "postProcessing", "profile")
-    if not os.path.isdir(base):
-        fail("%s: no postProcessing/profile (did sphFoam run?)" % run)
-    out = []
-    for name in os.listdir(base):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        path = os.path.join(base, name, "across_U.xy")
-        if t > 0 and os.path.isfile(path):
-            a = np.loadtxt(path, ndmin=2)
-            out.append((t, a[:, 0], a[:, 1]))
+    out = [p for p in runTable.sampled_profiles(run, fail) if p[0] > 0]
     if not out:
         fail("%s: no sampled profile after t = 0" % run)
-    return sorted(out, key=lambda s: s[0])
+    return out
 
 
 def measure(run):
@@ -96,14 +75,6 @@ def measure(run):
     return series, (H, dp, U, nu)
 
 
-def write_csv(rows, path):
-    keys = list(rows[0].keys())
-    tmp = path + ".tmp"
-    with open(tmp, "w") as fh:
-        fh.write(",".join(keys) + "\n")
-        for r in rows:
-            fh.write(",".join(("%.6g" % r[key]) if isinstance(r[key], float) else str(r[key]) for key in keys) + "\n")
-    os.replace(tmp, path)
 
 
 def plot(results, path):
@@ -138,19 +109,8 @@ def plot(results, path):
 
 
 def main(argv):
-    noPlot = "--no-plot" in argv
-    argv = [a for a in argv if a != "--no-plot"]
-    maxErr = None
-    if "--max-momentum-error" in argv:
-        i = argv.index("--max-momentum-error")
-        try:
-            maxErr = float(argv[i + 1])
-        except (IndexError, ValueError):
-            fail("--max-momentum-error needs a number")
-        del argv[i:i + 2]
-    if len(argv) < 2:
-        fail("usage: couetteStartup.py [--no-plot] [--max-momentum-error E] caseDir run...")
-    case, runs = argv[0], argv[1:]
+    noPlot, maxErr, case, runs = runTable.options(
+        argv, "--max-momentum-error", "couetteStartup.py [--no-plot] [--max-momentum-error E] caseDir run...", fail)
     rows, results = [], []
     for run in runs:
         path = run if os.path.isabs(run) else os.path.join(case, run)
@@ -163,7 +123,7 @@ def main(argv):
               % (last["run"], last["hByDp"], last["pressureLevel"], last["time"], last["momentumRatio"],
                  100 * last["profileError"], last["uRow1"], last["uRow2"], last["uRow4"],
                  last["uRow1Exact"], last["uRow2Exact"], last["uRow4Exact"]))
-    write_csv(rows, os.path.join(case, "validation.csv"))
+    runTable.write_csv(rows, os.path.join(case, "validation.csv"))
     if not noPlot:
         plot(results, os.path.join(case, "startup.png"))
     if maxErr is not None:

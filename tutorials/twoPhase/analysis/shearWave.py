@@ -23,46 +23,26 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import foamdict   # noqa: E402
+import runTable   # noqa: E402
 
 fitStart = 0.05
 
 
-def fail(msg):
-    print("shearWave.py: " + msg, file=sys.stderr)
-    sys.exit(1)
+fail = runTable.script_failure("shearWave.py")
 
 
 def parameters(run):
-    try:
-        spd = foamdict.read(os.path.join(run, "system", "sphParticlesDict"))
-        phases = foamdict.read(os.path.join(run, "constant", "phaseProperties"))
-        L = foamdict.scalar(spd, "L")
-        U = foamdict.scalar(spd, "U")
-        level = foamdict.scalar(spd, "pressureLevel")
-        nu = foamdict.scalar(phases, "water.nu")
-    except (OSError, KeyError, ValueError, foamdict.FoamDictError) as e:
-        fail("%s: cannot read the set-up: %s" % (run, e))
-    return L, U, level, nu
+    return runTable.set_up(run, lambda spd, phases: (
+        foamdict.scalar(spd, "L"), foamdict.scalar(spd, "U"), foamdict.scalar(spd, "pressureLevel"),
+        foamdict.scalar(phases, "water.nu")), fail)
 
 
 def profiles(run):
     """(t, y, u_x) of every sampled time, in time order."""
-    base = os.path.join(run, "postProcessing", "profile")
-    if not os.path.isdir(base):
-        fail("%s: no postProcessing/profile (did sphFoam run?)" % run)
-    out = []
-    for name in os.listdir(base):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        path = os.path.join(base, name, "across_U.xy")
-        if os.path.isfile(path):
-            a = np.loadtxt(path, ndmin=2)
-            out.append((t, a[:, 0], a[:, 1]))
+    out = runTable.sampled_profiles(run, fail)
     if len(out) < 3:
         fail("%s: fewer than 3 sampled times" % run)
-    return sorted(out, key=lambda s: s[0])
+    return out
 
 
 def measure(run):
@@ -98,14 +78,6 @@ def measure(run):
     return row, times, amps, U, viscous
 
 
-def write_csv(rows, path):
-    keys = list(rows[0].keys())
-    tmp = path + ".tmp"
-    with open(tmp, "w") as fh:
-        fh.write(",".join(keys) + "\n")
-        for r in rows:
-            fh.write(",".join(("%.6g" % r[key]) if isinstance(r[key], float) else str(r[key]) for key in keys) + "\n")
-    os.replace(tmp, path)
 
 
 def plot(curves, path):
@@ -128,19 +100,8 @@ def plot(curves, path):
 
 
 def main(argv):
-    noPlot = "--no-plot" in argv
-    argv = [a for a in argv if a != "--no-plot"]
-    maxErr = None
-    if "--max-rate-error" in argv:
-        i = argv.index("--max-rate-error")
-        try:
-            maxErr = float(argv[i + 1])
-        except (IndexError, ValueError):
-            fail("--max-rate-error needs a number")
-        del argv[i:i + 2]
-    if len(argv) < 2:
-        fail("usage: shearWave.py [--no-plot] [--max-rate-error E] caseDir run...")
-    case, runs = argv[0], argv[1:]
+    noPlot, maxErr, case, runs = runTable.options(
+        argv, "--max-rate-error", "shearWave.py [--no-plot] [--max-rate-error E] caseDir run...", fail)
     rows, curves = [], []
     for run in runs:
         row, t, a, U, viscous = measure(os.path.join(case, run) if not os.path.isabs(run) else run)
@@ -150,7 +111,7 @@ def main(argv):
               " off-mode RMS %.2f of the amplitude"
               % (row["run"], row["pressureLevel"], row["decayRate"], row["viscousRate"], 100 * row["rateError"],
                  row["endTime"], row["amplitudeRatioEnd"], row["residualEnd"]))
-    write_csv(rows, os.path.join(case, "validation.csv"))
+    runTable.write_csv(rows, os.path.join(case, "validation.csv"))
     if not noPlot:
         plot(curves, os.path.join(case, "decay.png"))
     if maxErr is not None:

@@ -1,0 +1,78 @@
+"""What the diagnostics' scripts (shearWave.py, couetteStartup.py) share:
+their command line, [--no-plot] [--<bound> E] caseDir run..., reading a
+run's set-up and its sampled profiles, and the validation.csv they write
+(one row per run, written atomically)."""
+
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import foamdict   # noqa: E402
+
+
+def options(argv, bound, usage, fail):
+    """(noPlot, the bound's value or None, caseDir, runs) from argv; fail(msg)
+    on a bound without a number or fewer than two positional arguments."""
+    noPlot = "--no-plot" in argv
+    argv = [a for a in argv if a != "--no-plot"]
+    value = None
+    if bound in argv:
+        i = argv.index(bound)
+        try:
+            value = float(argv[i + 1])
+        except (IndexError, ValueError):
+            fail("%s needs a number" % bound)
+        del argv[i:i + 2]
+    if len(argv) < 2:
+        fail("usage: " + usage)
+    return noPlot, value, argv[0], argv[1:]
+
+
+def write_csv(rows, path):
+    """rows (dicts with the same keys) as CSV, through a temporary file."""
+    keys = list(rows[0].keys())
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        fh.write(",".join(keys) + "\n")
+        for r in rows:
+            fh.write(",".join(("%.6g" % r[key]) if isinstance(r[key], float) else str(r[key]) for key in keys) + "\n")
+    os.replace(tmp, path)
+
+
+def script_failure(script):
+    """fail(msg) for a script: the message on stderr after its name, exit 1."""
+    def fail(msg):
+        print("%s: %s" % (script, msg), file=sys.stderr)
+        sys.exit(1)
+    return fail
+
+
+def set_up(run, pick, fail):
+    """pick(sphParticlesDict, phaseProperties) of the run; fail names the run
+    and the reason when a file or a keyword is missing or malformed."""
+    try:
+        spd = foamdict.read(os.path.join(run, "system", "sphParticlesDict"))
+        phases = foamdict.read(os.path.join(run, "constant", "phaseProperties"))
+        return pick(spd, phases)
+    except (OSError, KeyError, ValueError, IndexError, foamdict.FoamDictError) as e:
+        fail("%s: cannot read the set-up: %s" % (run, e))
+
+
+def sampled_profiles(run, fail):
+    """(t, y, u_x) of every sampled time of postProcessing/profile/<t>/across_U.xy, in time order."""
+    base = os.path.join(run, "postProcessing", "profile")
+    if not os.path.isdir(base):
+        fail("%s: no postProcessing/profile (did sphFoam run?)" % run)
+    out = []
+    for name in os.listdir(base):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        path = os.path.join(base, name, "across_U.xy")
+        if os.path.isfile(path):
+            a = np.loadtxt(path, ndmin=2)
+            out.append((t, a[:, 0], a[:, 1]))
+    return sorted(out, key=lambda s: s[0])
