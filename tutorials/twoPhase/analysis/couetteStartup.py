@@ -58,7 +58,8 @@ def measure(run):
     H, dp, level, hByDp, U, nu = parameters(run)
     name = os.path.basename(os.path.normpath(run))
     series = []
-    for t, y, u in profiles(run):
+    sampled = profiles(run)
+    for t, y, u in sampled:
         ue = exact(y, t, H, U, nu)
         top = np.argsort(-y)          # rows from the moving wall down
         series.append({
@@ -72,7 +73,7 @@ def measure(run):
             "uRow2": float(u[top[1]]), "uRow2Exact": float(ue[top[1]]),
             "uRow4": float(u[top[3]]), "uRow4Exact": float(ue[top[3]]),
         })
-    return series, (H, dp, U, nu)
+    return series, (H, dp, U, nu), sampled[-1][1:]
 
 
 
@@ -82,10 +83,9 @@ def plot(results, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (axM, axP) = plt.subplots(1, 2, figsize=(11, 4.5))
-    for run, (series, geom) in results:
+    for run, (series, geom, (y, u)) in results:
         t = [s["time"] for s in series]
         axM.plot(t, [s["momentumRatio"] for s in series], "o-", ms=3, label=os.path.basename(run))
-        y, u = profiles(run)[-1][1:]
         H, dp = geom[0], geom[1]
         axP.plot(u, (H - y) / dp, "o-", ms=3, label="%s, t = %.2f s" % (os.path.basename(run), series[-1]["time"]))
     H, dp, U, nu = results[0][1][1]
@@ -103,9 +103,7 @@ def plot(results, path):
     for ax in (axM, axP):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=120, bbox_inches="tight")
-    os.replace(tmp, path)
+    runTable.save_figure(fig, path)
 
 
 def main(argv):
@@ -114,8 +112,9 @@ def main(argv):
     rows, results = [], []
     for run in runs:
         path = run if os.path.isabs(run) else os.path.join(case, run)
-        series, geom = measure(path)
-        results.append((path, (series, geom)))
+        measured = measure(path)
+        series = measured[0]
+        results.append((path, measured))
         last = series[-1]
         rows += [s for s in series if abs(s["time"] - 0.5) < 1e-9 and s is not last] + [last]
         print("%-14s h %.1f dp, level %6g Pa, t = %.2f s: momentum %.3f of exact, profile error %.1f %% of U,"
@@ -127,7 +126,7 @@ def main(argv):
     if not noPlot:
         plot(results, os.path.join(case, "startup.png"))
     if maxErr is not None:
-        bad = [s[-1] for _, (s, _) in results if not abs(s[-1]["momentumRatio"] - 1) <= maxErr]
+        bad = [m[0][-1] for _, m in results if not abs(m[0][-1]["momentumRatio"] - 1) <= maxErr]
         for r in bad:
             print("FAILED: %s carries %.3f of the exact momentum at t = %.2f s (bound 1 +- %.2f)"
                   % (r["run"], r["momentumRatio"], r["time"], maxErr))

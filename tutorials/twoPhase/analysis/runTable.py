@@ -41,6 +41,13 @@ def write_csv(rows, path):
     os.replace(tmp, path)
 
 
+def save_figure(fig, path):
+    """fig as a PNG at path, through a temporary file."""
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=120, bbox_inches="tight")
+    os.replace(tmp, path)
+
+
 def script_failure(script):
     """fail(msg) for a script: the message on stderr after its name, exit 1."""
     def fail(msg):

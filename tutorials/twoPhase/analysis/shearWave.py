@@ -94,9 +94,7 @@ def plot(curves, path):
     ax.set_title("shear wave, dp 0.65 mm, water: SPH against exp(-nu k^2 t)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=120, bbox_inches="tight")
-    os.replace(tmp, path)
+    runTable.save_figure(fig, path)
 
 
 def main(argv):
