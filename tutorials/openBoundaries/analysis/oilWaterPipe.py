@@ -2,16 +2,17 @@
 """Measures of the oil-water pipe runs (tutorials/openBoundaries/oilWaterPipe).
 
 For each run directory (the last time written, its log and the open-boundary
-monitor), writes one row of validation.csv:
-- the mass flows through the two inlets and the outlet, averaged over the
-  last half of the run, beside the inflow eq. 29 gives (0.8 rho v_i D: the
-  mean of 1 - (r/R)^4 across the section is 4/5);
+monitor), writes one row of validation.csv. Time means cover the run's
+last half, at most its last second (AVERAGE_SECONDS: the solver's
+steadyState window).
+- the mass flows through the two inlets and the outlet, averaged in time,
+  beside the inflow eq. 29 gives (0.8 rho v_i D: the mean of 1 - (r/R)^4
+  across the section is 4/5);
 - the water holdup (area fraction of water) along the pipe in bins of D,
   its mean over the downstream half, and the equivalent interface height
   (holdup times D) at the three stations of the set-up;
 - the pressure drop per metre along the centre line (least squares over the
-  middle 80 % of the pipe, from the `pressure` set, averaged over the
-  sampled times of the run's last half);
+  middle 80 % of the pipe, from the `pressure` set, averaged in time);
 - the pattern measures: the interface roughness (standard deviation of the
   binned interface height over the downstream half, in D) and the share of
   dispersed particles (all neighbours within 2 dp of the other phase), and
@@ -19,14 +20,14 @@ monitor), writes one row of validation.csv:
   calibrated against the experiments);
 - the particle count over the run;
 - the streamwise velocity across the pipe at the three stations (the
-  `stations` sets, averaged over the sampled times of the run's last
-  half), its peak per station in the row, and, in comparison.csv, its
-  RMS difference from the interFoam twin's over the twin's peak;
+  `stations` sets, averaged in time), its peak per station in the row,
+  and, in comparison.csv, its RMS difference from the interFoam twin's
+  over the twin's peak;
 - the water height at each station against time, from the same sets
-  (D times the mean water fraction across the line), its mean over the
-  last half and its drift over the last two seconds (heightDrift_mm: the
-  mean of the last second less that of the second before, the largest
-  station's), the equilibrium monitor both codes share.
+  (D times the mean water fraction across the line), its time mean and
+  its drift over the last two seconds (heightDrift_mm: the mean of the
+  last second less that of the second before, the largest station's),
+  the equilibrium monitor both codes share.
 
 Runs of the interFoam twin (makeCase.py --solver interFoam) give the
 holdup, interface heights, roughness and pressure gradient from their
@@ -57,19 +58,33 @@ import sys
 
 import numpy as np
 
-# sphFields (the field readers of the multiphase analyses): beside this
-# tutorial family in the source tree, or under $SPH_PROJECT_DIR in a copy.
-for _d in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "multiphase", "analysis"),
-           os.path.join(os.environ.get("SPH_PROJECT_DIR", ""), "tutorials", "multiphase", "analysis")):
-    if os.path.isfile(os.path.join(_d, "sphFields.py")):
-        sys.path.insert(0, _d)
-        break
+# sphFields (the field readers of the multiphase analyses) and exact (the
+# two-layer channel flows of the twoPhase tutorials): beside this tutorial
+# family in the source tree, or under $SPH_PROJECT_DIR in a copy.
+for _family, _module in (("multiphase", "sphFields.py"), ("twoPhase", "exact.py")):
+    for _d in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", _family, "analysis"),
+               os.path.join(os.environ.get("SPH_PROJECT_DIR", ""), "tutorials", _family, "analysis")):
+        if os.path.isfile(os.path.join(_d, _module)):
+            sys.path.insert(0, _d)
+            break
+import exact      # noqa: E402
 import sphFields  # noqa: E402
 
 # (dispersed share, roughness/D) thresholds of the pattern names
 PATTERN = {"dispersed": 0.05, "wavy": 0.05}
 # the largest share of its particles a sound run gains or loses (--test)
 COUNT_TOLERANCE = 0.02
+# Time means span the run's last half, at most its last AVERAGE_SECONDS:
+# the solver's steadyState window (makeCase.py), over which a run that
+# stopped at equilibrium was steady. A full-size run from rest stops a
+# few seconds after the oil front has left the pipe, and its last half
+# held the front's passage at x = 1.5 m (case 2: 4.7 to 6 s of 7.9 s).
+AVERAGE_SECONDS = 1.0
+
+
+def averagingStart(tEnd):
+    """The first time of the span the time means cover."""
+    return max(0.5 * tEnd, tEnd - AVERAGE_SECONDS)
 
 
 def parameters(run):
@@ -79,10 +94,11 @@ def parameters(run):
     dom = sphFields.entry(os.path.join(run, "constant", "domain"), "dp")
     pp = open(os.path.join(run, "constant", "phaseProperties")).read()
     rho = [float(v) for v in re.findall(r"rho0\s+\[[^\]]*\]\s+([0-9.eE+-]+)", pp)]
+    nu = [float(v) for v in re.findall(r"\bnu\s+\[[^\]]*\]\s+([0-9.eE+-]+)", pp)]
     width = float(re.search(r"width\s+([0-9.eE+-]+)", ob).group(1))
     outlet = re.search(r"outlet\s*\{[^}]*origin\s+\(([^ ]+)", ob)
     return {"D": width, "L": float(outlet.group(1)), "dp": float(dom), "vWater": speeds[0], "vOil": speeds[1],
-            "rhoWater": rho[0], "rhoOil": rho[1]}
+            "rhoWater": rho[0], "rhoOil": rho[1], "nuWater": nu[0], "nuOil": nu[1]}
 
 
 def massFlows(run):
@@ -176,19 +192,19 @@ def sampledTimes(setDir):
     return sorted((d for d in os.listdir(setDir) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
 
 
-def lastHalfTimes(setDir):
-    """The sampled time directories of a set, in the run's last half."""
+def averagedTimes(setDir):
+    """The sampled time directories of a set that the time means cover."""
     times = sampledTimes(setDir)
-    return [t for t in times if float(t) >= 0.5 * float(times[-1])] if times else []
+    return [t for t in times if float(t) >= averagingStart(float(times[-1]))] if times else []
 
 
 def meanGradient(run, L):
     """dp/dx on the centre line (least squares over the middle 80 %),
-    averaged over the sampled times of the run's last half (both codes'
+    averaged over the sampled times of the averaging span (both codes'
     pressures ring acoustically or numerically from step to step)."""
     pdir = os.path.join(run, "postProcessing", "pressure")
     grads = []
-    for tp in lastHalfTimes(pdir):
+    for tp in averagedTimes(pdir):
         d = np.loadtxt(os.path.join(pdir, tp, "centreline_p.xy"))
         mid = (d[:, 0] > 0.1 * L) & (d[:, 0] < 0.9 * L)
         grads.append(np.polyfit(d[mid, 0], d[mid, 1], 1)[0])
@@ -202,10 +218,10 @@ PROFILES = {}
 def velocityStations(run):
     """The streamwise velocity across the pipe at each station of the
     `stations` sets (x<mm>_U.xy, both codes), averaged over the sampled
-    times of the run's last half: {mm: (y, mean U_x)}."""
+    times of the averaging span: {mm: (y, mean U_x)}."""
     sdir = os.path.join(run, "postProcessing", "stations")
     sums, counts = {}, {}
-    for tp in lastHalfTimes(sdir):
+    for tp in averagedTimes(sdir):
         for f in glob.glob(os.path.join(sdir, tp, "x*_U.xy")):
             mm = int(re.match(r"x(\d+)_U\.xy", os.path.basename(f)).group(1))
             d = np.loadtxt(f)
@@ -244,7 +260,7 @@ def stationWaterHeights(run, D):
 
 
 def addStationHeights(row, run, D):
-    """Per station: the water height's mean over the run's last half (beside
+    """Per station: the water height's mean over the averaging span (beside
     the binned holdup of the last instant) and its drift, the mean over the
     last second less the mean over the second before, in mm: an equilibrium
     monitor that reads the same in both codes."""
@@ -254,13 +270,42 @@ def addStationHeights(row, run, D):
     for mm, (t, h) in sorted(heights.items()):
         if len(t) < 4:
             continue
-        last = t >= 0.5 * t[-1]
+        last = t >= averagingStart(t[-1])
         row["meanWaterHeight_x%d" % mm] = round(float(h[last].mean()), 6)
         a, b = t >= t[-1] - 1, (t >= t[-1] - 2) & (t < t[-1] - 1)
         if t[-1] - t[0] >= 2 and a.any() and b.any():
             drifts.append(abs(float(h[a].mean() - h[b].mean())))
     if drifts:
         row["heightDrift_mm"] = round(1e3 * max(drifts), 3)
+
+
+# SPH run name -> the developed two-layer laminar state of its case
+DEVELOPED = {}
+
+
+def addDeveloped(row, par):
+    """The developed laminar state for the run's inflows (eq. 29's mean
+    0.8 v_i D per inlet): flat layers under one pressure gradient, the
+    far-downstream limit of the equations both codes solve
+    (exact.stratified, walls at -D/2 and D/2); in comparison.csv and
+    profiles.png."""
+    D = par["D"]
+    DEVELOPED[row["run"]] = exact.stratified(par["rhoWater"], par["nuWater"], par["rhoOil"], par["nuOil"],
+                                             0.8 * par["vWater"] * D, 0.8 * par["vOil"] * D, D)
+
+
+def developedValue(dev, measure):
+    """A comparison.csv measure in the developed state (None: not defined)."""
+    height = dev.yi + 0.5 * dev.H
+    if measure == "holdupDownstream":
+        return round(height / dev.H, 4)
+    if measure.startswith(("interfaceHeight_x", "meanWaterHeight_x")):
+        return round(height, 6)
+    if measure == "dpdx":
+        return round(-dev.G, 3)
+    if measure.startswith("Umax_x"):
+        return round(dev.umax(), 4)
+    return None
 
 
 def addProfiles(row, run):
@@ -428,7 +473,7 @@ def analyse(case, run, plot):
     failures = []
     if m is not None and len(m) > 2:
         t = m[:, 0]
-        k = np.argmax(t >= 0.5 * t[-1])
+        k = np.argmax(t >= averagingStart(t[-1]))
         span = t[-1] - t[k]
         for col, name in ((1, "waterIn"), (3, "oilIn"), (5, "outflow")):
             row[name] = round(float((m[-1, col] - m[k, col]) / span), 6) if span > 0 else float("nan")
@@ -460,6 +505,7 @@ def analyse(case, run, plot):
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
     addStationHeights(row, run, D)
+    addDeveloped(row, par)
     if plot:
         pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
                     c=np.where(phase == 1, "#d95f02", "#1f78b4"))
@@ -468,7 +514,8 @@ def analyse(case, run, plot):
 
 def writeComparison(case, rows):
     """comparison.csv: per case, the SPH (laminar) run beside its interFoam
-    twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma])."""
+    twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma]),
+    and the developed laminar state of the case where it defines the measure."""
     byName = {r["run"]: r for r in rows}
     keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
         + sorted(k for k in rows[0] if k.startswith("meanWaterHeight_x")) \
@@ -484,24 +531,28 @@ def writeComparison(case, rows):
             if k in r and k in twin:
                 diff = r[k] - twin[k]
                 rel = diff / twin[k] if twin[k] else float("nan")
+                dev = developedValue(DEVELOPED[name], k) if name in DEVELOPED else None
                 out.append({"case": name.replace("_laminar", ""), "measure": k, "sphFoam": r[k],
-                            "interFoam": twin[k], "difference": round(diff, 6), "relative": round(rel, 4)})
+                            "interFoam": twin[k], "difference": round(diff, 6), "relative": round(rel, 4),
+                            "developedLaminar": "" if dev is None else dev})
         # the whole profiles: RMS of the difference on the twin's points, over the twin's peak
         mine, theirs = PROFILES.get(name, {}), PROFILES.get(twin["run"], {})
         for mm in sorted(set(mine) & set(theirs)):
             (y1, u1), (y2, u2) = mine[mm], theirs[mm]
             rms = float(np.sqrt(np.mean((np.interp(y2, y1, u1) - u2) ** 2)))
             out.append({"case": name.replace("_laminar", ""), "measure": "Uprofile_x%d_rms" % mm, "sphFoam": "",
-                        "interFoam": "", "difference": round(rms, 6), "relative": round(rms / max(u2.max(), 1e-12), 4)})
+                        "interFoam": "", "difference": round(rms, 6), "relative": round(rms / max(u2.max(), 1e-12), 4),
+                        "developedLaminar": ""})
     if out:
         sphFields.writeCsv(os.path.join(case, "comparison.csv"), list(out[0]), out)
         for o in out:
-            print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)" % o)
+            print("compare %(case)s %(measure)s: sphFoam %(sphFoam)s interFoam %(interFoam)s (%(relative)s)"
+                  " developed laminar %(developedLaminar)s" % o)
 
 
-def stationPlot(case, plt, store, fileName, draw, xlabel, ylabel, width):
+def stationPlot(case, plt, store, fileName, draw, xlabel, ylabel, width, extra=None):
     """fileName: one panel per station, every run of store ({run: {mm: data}})
-    drawn by draw(ax, data, style, name)."""
+    drawn by draw(ax, data, style, name), then extra(ax) where given."""
     stations = sorted(set(mm for p in store.values() for mm in p))
     if not stations:
         return
@@ -510,6 +561,8 @@ def stationPlot(case, plt, store, fileName, draw, xlabel, ylabel, width):
         for name, p in store.items():
             if mm in p:
                 draw(ax, p[mm], "interFoam" in name, name)
+        if extra:
+            extra(ax)
         ax.set_title("x = %g m" % (mm / 1000.0))
         ax.set_xlabel(xlabel)
     axes[0][0].set_ylabel(ylabel)
@@ -519,10 +572,19 @@ def stationPlot(case, plt, store, fileName, draw, xlabel, ylabel, width):
 
 
 def profilePlot(case, plt):
-    """profiles.png: U_x across the pipe at each station, every run."""
+    """profiles.png: U_x across the pipe at each station, every run, and
+    the developed laminar state of each case (one line per distinct state)."""
+    states = {}
+    for name, dev in DEVELOPED.items():
+        states.setdefault((round(dev.yi, 9), round(dev.G, 9)), (name.split("_")[0], dev))
+
+    def developedLines(ax):
+        for label, dev in states.values():
+            y = np.linspace(0, dev.H, 201)
+            ax.plot([dev.u(v - 0.5 * dev.H) for v in y], 1e3 * y, "k:", lw=1, label="%s developed laminar" % label)
     stationPlot(case, plt, PROFILES, "profiles.png",
                 lambda ax, d, twin, name: ax.plot(d[1], 1e3 * d[0], "s--" if twin else "o-", ms=3, label=name),
-                "U_x [m/s] (mean, last half)", "y [mm]", 3)
+                "U_x [m/s] (time mean)", "y [mm]", 3, developedLines)
 
 
 def heightPlot(case, plt):

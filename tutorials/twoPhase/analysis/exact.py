@@ -5,27 +5,31 @@ A 2-D channel of height H between walls at y = -H/2 and y = +H/2, periodic in
 x, holds two immiscible fluids: the bottom one in -H/2 < y < yi, the top one
 in yi < y < H/2 (yi = 0 in the paper). Each has a density rho_k and a
 kinematic viscosity nu_k; the dynamic viscosity is mu_k = rho_k nu_k. A body
-force F per unit mass acts along x on both fluids; the walls move along x at
+force F per unit mass and a pressure gradient dp/dx = -G act along x on both
+fluids, a force f_k = rho_k F + G per unit volume; the walls move along x at
 U_bottom and U_top. The steady, fully developed flow u(y) satisfies
 
-    d/dy (mu du/dy) = -rho F                in each layer,
+    d/dy (mu du/dy) = -f                    in each layer,
     u(-H/2) = U_bottom,  u(H/2) = U_top     (no slip),
     u and mu du/dy continuous at y = yi     (velocity and shear stress).
 
-With the shear stress tau = mu du/dy, tau' = -rho F, so tau is linear in each
-layer: tau(y) = tau_i - rho_k F (y - yi), tau_i the interface stress.
+With the shear stress tau = mu du/dy, tau' = -f, so tau is linear in each
+layer: tau(y) = tau_i - f_k (y - yi), tau_i the interface stress.
 Integrating du/dy = tau/mu from each wall, with d_b = yi + H/2 and
 d_t = H/2 - yi the layer thicknesses:
 
-    u_b(y) = U_bottom + [tau_i (y + H/2) - (rho_b F / 2) ((y - yi)^2 - d_b^2)] / mu_b
-    u_t(y) = U_top    - [tau_i (H/2 - y) - (rho_t F / 2) (d_t^2 - (y - yi)^2)] / mu_t
+    u_b(y) = U_bottom + [tau_i (y + H/2) - (f_b / 2) ((y - yi)^2 - d_b^2)] / mu_b
+    u_t(y) = U_top    - [tau_i (H/2 - y) - (f_t / 2) (d_t^2 - (y - yi)^2)] / mu_t
 
 and continuity of u at yi fixes tau_i:
 
-    tau_i (d_b/mu_b + d_t/mu_t) = (U_top - U_bottom) + (F/2) (d_t^2/nu_t - d_b^2/nu_b).
+    tau_i (d_b/mu_b + d_t/mu_t) = (U_top - U_bottom) + (f_t d_t^2/mu_t - f_b d_b^2/mu_b) / 2.
 
-Poiseuille (F > 0, walls fixed) is piecewise quadratic; Couette (F = 0,
-top wall moving) is piecewise linear with tau = tau_i everywhere.
+Poiseuille (F > 0 or G > 0, walls fixed) is piecewise quadratic; Couette
+(F = G = 0, top wall moving) is piecewise linear with tau = tau_i
+everywhere. stratified() inverts the layers' flow rates for the interface
+height and G (the developed state of the oil-water pipe,
+tutorials/openBoundaries/analysis/oilWaterPipe.py).
 
 Pure Python (math only) so that it runs wherever /usr/bin/python3 does;
 numpy is not needed.
@@ -79,7 +83,7 @@ class TwoLayerFlow:
     """Steady two-layer channel flow; see the module docstring."""
 
     def __init__(self, rho_bottom, nu_bottom, rho_top, nu_top, F=0.0,
-                 U_bottom=0.0, U_top=0.0, y_interface=0.0, height=H):
+                 U_bottom=0.0, U_top=0.0, y_interface=0.0, height=H, G=0.0):
         if not -0.5 * height < y_interface < 0.5 * height:
             raise ValueError("the interface must lie inside the channel")
         for v in (rho_bottom, nu_bottom, rho_top, nu_top, height):
@@ -93,12 +97,14 @@ class TwoLayerFlow:
         self.rho_t, self.nu_t = float(rho_top), float(nu_top)
         self.mu_b = self.rho_b * self.nu_b
         self.mu_t = self.rho_t * self.nu_t
-        self.F = float(F)
+        self.F, self.G = float(F), float(G)
+        self.f_b = self.rho_b * self.F + self.G
+        self.f_t = self.rho_t * self.F + self.G
         self.U_b, self.U_t = float(U_bottom), float(U_top)
         self.d_b = self.yi - self.yB
         self.d_t = self.yT - self.yi
         self.tau_i = ((self.U_t - self.U_b)
-                      + 0.5 * self.F * (self.d_t ** 2 / self.nu_t - self.d_b ** 2 / self.nu_b)) \
+                      + 0.5 * (self.f_t * self.d_t ** 2 / self.mu_t - self.f_b * self.d_b ** 2 / self.mu_b)) \
             / (self.d_b / self.mu_b + self.d_t / self.mu_t)
 
     # layer properties -----------------------------------------------------
@@ -114,23 +120,27 @@ class TwoLayerFlow:
     def mu(self, y):
         return self.mu_b if self.in_bottom(y) else self.mu_t
 
+    def force(self, y):
+        """The driving force per unit volume, rho F + G."""
+        return self.f_b if self.in_bottom(y) else self.f_t
+
     # solution ------------------------------------------------------------
     def u_bottom(self, y):
         """The bottom layer's formula (also evaluated beyond its layer)."""
         return self.U_b + (self.tau_i * (y - self.yB)
-                           - 0.5 * self.rho_b * self.F * ((y - self.yi) ** 2 - self.d_b ** 2)) / self.mu_b
+                           - 0.5 * self.f_b * ((y - self.yi) ** 2 - self.d_b ** 2)) / self.mu_b
 
     def u_top(self, y):
         """The top layer's formula (also evaluated beyond its layer)."""
         return self.U_t - (self.tau_i * (self.yT - y)
-                           - 0.5 * self.rho_t * self.F * (self.d_t ** 2 - (y - self.yi) ** 2)) / self.mu_t
+                           - 0.5 * self.f_t * (self.d_t ** 2 - (y - self.yi) ** 2)) / self.mu_t
 
     def u(self, y):
         return self.u_bottom(y) if self.in_bottom(y) else self.u_top(y)
 
     def tau(self, y):
         """Shear stress mu du/dy."""
-        return self.tau_i - self.rho(y) * self.F * (y - self.yi)
+        return self.tau_i - self.force(y) * (y - self.yi)
 
     def dudy(self, y):
         return self.tau(y) / self.mu(y)
@@ -138,24 +148,29 @@ class TwoLayerFlow:
     def u_interface(self):
         return self.u_bottom(self.yi)
 
+    def flow_rates(self):
+        """(bottom, top) flow rates per unit depth [m^2/s]: the integrals of
+        u_b and u_t over their layers."""
+        q_b = self.U_b * self.d_b + (0.5 * self.tau_i * self.d_b ** 2 + self.f_b * self.d_b ** 3 / 3) / self.mu_b
+        q_t = self.U_t * self.d_t - (0.5 * self.tau_i * self.d_t ** 2 - self.f_t * self.d_t ** 3 / 3) / self.mu_t
+        return q_b, q_t
+
     def umax(self):
         """max |u| over the channel: at a wall, the interface, or where tau = 0."""
-        ys = [self.yB, self.yi, self.yT]
-        if self.F != 0:
-            for rho, lo, hi in ((self.rho_b, self.yB, self.yi), (self.rho_t, self.yi, self.yT)):
-                y0 = self.yi + self.tau_i / (rho * self.F)
-                if lo < y0 < hi:
-                    ys.append(y0)
-        return max(abs(self.u(y)) for y in ys)
+        return max(abs(self.u(y)) for y in self.candidates())
 
     def argmax(self):
+        return max(self.candidates(), key=lambda y: abs(self.u(y)))
+
+    def candidates(self):
+        """Where |u| may peak: the walls, the interface and where tau = 0."""
         ys = [self.yB, self.yi, self.yT]
-        if self.F != 0:
-            for rho, lo, hi in ((self.rho_b, self.yB, self.yi), (self.rho_t, self.yi, self.yT)):
-                y0 = self.yi + self.tau_i / (rho * self.F)
+        for f, lo, hi in ((self.f_b, self.yB, self.yi), (self.f_t, self.yi, self.yT)):
+            if f != 0:
+                y0 = self.yi + self.tau_i / f
                 if lo < y0 < hi:
                     ys.append(y0)
-        return max(ys, key=lambda y: abs(self.u(y)))
+        return ys
 
     # transient -----------------------------------------------------------
     def mode_equation(self, lam):
@@ -202,6 +217,26 @@ class TwoLayerFlow:
         if self.in_bottom(y):
             return A * math.sin(kb * (y - self.yB))
         return B * math.sin(kt * (self.yT - y))
+
+
+def stratified(rho_bottom, nu_bottom, rho_top, nu_top, q_bottom, q_top, height, tol=1e-12):
+    """The pressure-driven flow (F = 0, walls fixed) whose layers carry the
+    flow rates q_bottom and q_top [m^2/s]: the interface height from their
+    ratio (which grows with it: bisection), G from the bottom layer's rate
+    (linear in G)."""
+    if not (q_bottom > 0 and q_top > 0):
+        raise ValueError("both flow rates must be positive")
+
+    def layers(yi, G=1.0):
+        return TwoLayerFlow(rho_bottom, nu_bottom, rho_top, nu_top, y_interface=yi, height=height, G=G)
+    lo, hi = -0.5 * height * (1 - 1e-9), 0.5 * height * (1 - 1e-9)
+    target = q_bottom / q_top
+    while hi - lo > tol * height:
+        mid = 0.5 * (lo + hi)
+        qb, qt = layers(mid).flow_rates()
+        lo, hi = (mid, hi) if qb / qt < target else (lo, mid)
+    yi = 0.5 * (lo + hi)
+    return layers(yi, q_bottom / layers(yi).flow_rates()[0])
 
 
 def flow(case, y_interface=0.0):

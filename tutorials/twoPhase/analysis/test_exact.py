@@ -54,7 +54,7 @@ def check_flow(f):
     dut = (f.u_top(f.yi + e) - f.u_top(f.yi - e)) / (2 * e)
     assert close(f.mu_b * dub, f.mu_t * dut, rel=1e-6, abs_=1e-9 * abs(f.mu_t * U / f.H)), (f.mu_b * dub, f.mu_t * dut)
     assert close(f.mu_b * dub, f.tau_i, rel=1e-6, abs_=1e-9 * abs(f.mu_t * U / f.H))
-    # ODE mu u'' = -rho F inside each layer (second differences; u is quadratic)
+    # ODE mu u'' = -(rho F + G) inside each layer (second differences; u is quadratic)
     h = 1e-3 * f.H
     for k in range(1, 40):
         for lo, hi in ((f.yB, f.yi), (f.yi, f.yT)):
@@ -62,7 +62,7 @@ def check_flow(f):
             if y - h <= lo or y + h >= hi:
                 continue
             d2 = (f.u(y + h) - 2 * f.u(y) + f.u(y - h)) / h ** 2
-            want = -f.rho(y) * f.F / f.mu(y)
+            want = -f.force(y) / f.mu(y)
             assert close(d2, want, rel=1e-4, abs_=1e-6 * U / f.H ** 2), (y, d2, want)
             # dudy and tau consistent with the profile
             d1 = (f.u(y + h) - f.u(y - h)) / (2 * h)
@@ -74,11 +74,11 @@ def check_flow(f):
 
 
 def finite_volume(f, n=2000):
-    """Independent solution of (mu u')' = -rho F: n cells, harmonic mean at faces."""
+    """Independent solution of (mu u')' = -(rho F + G): n cells, harmonic mean at faces."""
     dy = f.H / n
     yc = [f.yB + (i + 0.5) * dy for i in range(n)]
     mu = [f.mu(y) for y in yc]
-    rho = [f.rho(y) for y in yc]
+    force = [f.force(y) for y in yc]
     # face coefficients (harmonic mean of the two half cells); walls: half cell
     kf = [2 * mu[0] / dy] + [2 * mu[i - 1] * mu[i] / (mu[i - 1] + mu[i]) / dy for i in range(1, n)] + [2 * mu[-1] / dy]
     a = [0.0] * n
@@ -89,7 +89,7 @@ def finite_volume(f, n=2000):
         b[i] = kf[i] + kf[i + 1]
         a[i] = -kf[i] if i > 0 else 0.0
         c[i] = -kf[i + 1] if i < n - 1 else 0.0
-        d[i] = rho[i] * f.F * dy
+        d[i] = force[i] * dy
     d[0] += kf[0] * f.U_b
     d[-1] += kf[n] * f.U_t
     for i in range(1, n):          # Thomas algorithm
@@ -139,6 +139,41 @@ def test_exact_solutions():
     assert close(s.decay_rate(), math.pi ** 2 * 1e-6 / (1e-3) ** 2, rel=1e-9)
     # a different density alone does not change a Couette flow
     assert close(exact.TwoLayerFlow(1000, 1e-6, 3000, 1e-6 / 3, U_top=1e-3).u(0.0), 0.5e-3)
+
+
+def test_pressure_driven_and_stratified():
+    # a pressure gradient: the same checks, and the finite-volume solution
+    for f in (exact.TwoLayerFlow(998, 1e-6, 840, 1.19e-5, y_interface=-2.8e-3, height=0.02, G=45.0),
+              exact.TwoLayerFlow(800, 2e-6, 1200, 0.3e-6, F=-3e-3, U_top=-1e-3, y_interface=1e-4, G=2.0)):
+        check_flow(f)
+        yc, u = finite_volume(f)
+        assert max(abs(ui - f.u(y)) for y, ui in zip(yc, u)) < 1e-6 * f.umax()
+        # flow_rates are the integrals of the profile over each layer
+        n = 20000
+        for lo, hi, q in ((f.yB, f.yi, f.flow_rates()[0]), (f.yi, f.yT, f.flow_rates()[1])):
+            dy = (hi - lo) / n
+            num = sum(f.u(lo + (k + 0.5) * dy) for k in range(n)) * dy
+            assert close(num, q, rel=1e-6), (num, q)
+    # G acts as rho F when both densities are rho
+    a = exact.TwoLayerFlow(1000, 1e-6, 1000, 2e-6, F=1e-4, y_interface=1e-4)
+    b = exact.TwoLayerFlow(1000, 1e-6, 1000, 2e-6, G=0.1, y_interface=1e-4)
+    assert all(close(a.u(y), b.u(y), abs_=1e-15) for y in (-4e-4, 0.0, 2e-4, 4.9e-4))
+    # the inversion: one fluid split by equal flows sits on the centre line,
+    # with the parabola's G = 12 mu q / H^3; any pair of rates is carried
+    s = exact.stratified(1000, 1e-6, 1000, 1e-6, 2e-3, 2e-3, 0.02)
+    assert close(s.yi, 0.0, abs_=1e-12) and close(s.G, 12 * 1e-3 * 4e-3 / 0.02 ** 3, rel=1e-9), (s.yi, s.G)
+    for qb, qt in ((3.2e-3, 4e-3), (2.56e-3, 1.04e-2), (1.6e-2, 1.36e-3)):
+        s = exact.stratified(998, 1e-6, 840, 1.19e-5, qb, qt, 0.02)
+        assert all(close(x, y, rel=1e-8) for x, y in zip(s.flow_rates(), (qb, qt))), (s.flow_rates(), qb, qt)
+    # the oil-water pipe's case 2 (the figures of doc/validation.md)
+    s = exact.stratified(998, 1e-6, 840, 1.19e-5, 3.2e-3, 4e-3, 0.02)
+    assert abs(s.yi + 0.01 - 7.1757e-3) < 1e-7 and abs(s.G - 45.771) < 1e-3 and abs(s.umax() - 0.59692) < 1e-5
+    for bad in ((0.0, 1e-3), (1e-3, -1e-3)):
+        try:
+            exact.stratified(998, 1e-6, 840, 1.19e-5, bad[0], bad[1], 0.02)
+            raise AssertionError("stratified accepted the rates %s" % (bad,))
+        except ValueError:
+            pass
 
 
 def test_decay_rate():
