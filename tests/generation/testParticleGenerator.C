@@ -218,6 +218,57 @@ fluid
     }
 }
 
+TEST(ParticleGenerator, jitterMovesFluidOffTheLatticeReproducibly)
+{
+    const std::string text = R"X(
+dimensions 2; dp 0.1;
+domain { min (0 0 0); max (1 1 0); }
+fluid
+{
+    bottom { shape { type box; min (0 0 0); max (1 0.5 0); } phase heavy; jitter 0.2;
+             U ("y" 0 0); p "1000*(1 - y)"; }
+    top    { shape { type box; min (0 0.5 0); max (1 1 0); } phase light; }
+}
+walls { w { layers 2; sides (yMin); phase heavy; } }
+)X";
+    const auto a = generate(text), b = generate(text);
+    ASSERT_EQ(a.f.size(), 120u);  // 100 fluid + 2 wall layers of 10
+    ASSERT_EQ(b.f.size(), a.f.size());
+    for (std::size_t i = 0; i < a.f.size(); ++i)
+    {
+        // the same disorder every time
+        ASSERT_EQ(a.f.position[i].x, b.f.position[i].x);
+        ASSERT_EQ(a.f.position[i].y, b.f.position[i].y);
+    }
+    double largest = 0;
+    std::set<long> distinctOffsets;
+    for (std::size_t i = 0; i < a.f.size(); ++i)
+    {
+        const Vector& x = a.f.position[i];
+        const double ci = std::floor(x.x / 0.1), cj = std::floor(x.y / 0.1);
+        const Vector centre{(ci + 0.5) * 0.1, (cj + 0.5) * 0.1, 0};
+        const Vector d = x - centre;
+        const bool jittered = a.f.kind[i] == static_cast<int>(ParticleKind::fluid) && a.f.phase[i] == 1;
+        if (!jittered)
+        {
+            EXPECT_NEAR(d.x, 0, 1e-12);  // the other region and the walls stay on the lattice
+            EXPECT_NEAR(d.y, 0, 1e-12);
+            continue;
+        }
+        EXPECT_LE(std::abs(d.x), 0.02 + 1e-12);
+        EXPECT_LE(std::abs(d.y), 0.02 + 1e-12);
+        EXPECT_EQ(d.z, 0.0);
+        EXPECT_LT(x.y, 0.5);  // inside its own cell: below the interface
+        largest = std::max(largest, std::max(std::abs(d.x), std::abs(d.y)));
+        distinctOffsets.insert(std::lround(d.x * 1e6));
+        // the initial values at the particle's own position
+        EXPECT_DOUBLE_EQ(a.f.U[i].x, x.y);
+        EXPECT_DOUBLE_EQ(a.f.p[i], 1000 * (1 - x.y));
+    }
+    EXPECT_GT(largest, 0.015);           // the offsets fill their range
+    EXPECT_GT(distinctOffsets.size(), 40u);  // and differ from point to point
+}
+
 // ---- refused inputs: each names the keyword and its line
 
 struct BadGeneration
@@ -289,7 +340,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadGeneration{"noPhaseRuleHolds",
                       head + "fluid { w { shape { type box; min (0 0 0); max (1 1 0); }\nphase { heavy \"y > 0.5\"; } } }\n",
                       "phase", 5, "catch-all"},
-        BadGeneration{"domainInverted", "dimensions 2;\ndp 0.1;\ndomain { min (0 0 0);\nmax (-1 1 0); }\n", "max", 4, "exceed"}),
+        BadGeneration{"domainInverted", "dimensions 2;\ndp 0.1;\ndomain { min (0 0 0);\nmax (-1 1 0); }\n", "max", 4, "exceed"},
+        BadGeneration{"jitterHalfASpacing",
+                      head + "fluid { w { shape { type box; min (0 0 0); max (1 1 0); } phase light;\njitter 0.5; } }\n",
+                      "jitter", 5, "[0, 0.5)"},
+        BadGeneration{"negativeJitter",
+                      head + "fluid { w { shape { type box; min (0 0 0); max (1 1 0); } phase light;\njitter -0.1; } }\n",
+                      "jitter", 5, "[0, 0.5)"},
+        BadGeneration{"jitteredWall", head + water + "walls { w { layers 2; sides (yMin);\njitter 0.1; } }\n", "jitter", 6,
+                      "walls stay on the lattice"}),
     [](const ::testing::TestParamInfo<BadGeneration>& i) { return std::string(i.param.name); });
 
 TEST(ParticleGenerator, pressureWithoutSoundSpeedIsRefused)

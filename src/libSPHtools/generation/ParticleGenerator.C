@@ -2,6 +2,7 @@
 #include "OpenBoundaries.H"
 #include "ParticleKind.H"
 #include "generation/BufferZoneShape.H"
+#include "generation/LatticeJitter.H"
 #include "TaitEquationOfState.H"
 #include "error.H"
 #include "geometry/BoxShape.H"
@@ -154,6 +155,14 @@ ParticleGenerator::Region ParticleGenerator::readRegion(const Dictionary& d, con
     else
     {
         r.shape = shapeFromDict(d.subDict("shape"), dims_);
+        // Below half a spacing each point stays inside its own lattice cell,
+        // so no two meet and none leaves the domain box.
+        r.jitter = d.getCheckOrDefault<double>(
+            "jitter", 0, [](const double& v) { return v >= 0 && v < 0.5; }, "in [0, 0.5) (a fraction of dp)");
+    }
+    if (wall && d.found("jitter"))
+    {
+        d.fatal("jitter", "Wall region '" + name + "' cannot be jittered: walls stay on the lattice");
     }
     readPhase(d, r);
     r.U = std::make_shared<VectorInitialValue>(d, "U", Vector());
@@ -342,7 +351,11 @@ ParticleFields ParticleGenerator::generate()
     for (const auto& pt : points)
     {
         const Region& reg = regions_[pt.first];
-        const Vector x = lattice.point(pt.second);
+        Vector x = lattice.point(pt.second);
+        if (reg.jitter > 0)
+        {
+            x += (reg.jitter * dp_) * latticeJitter(pt.second, dims_);
+        }
         const int ph = phaseAt(reg, x);
         const Phase& phase = phases_[static_cast<std::size_t>(ph)];
         const double p = (*reg.p)(x);

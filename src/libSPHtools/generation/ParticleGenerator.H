@@ -1,7 +1,8 @@
 #pragma once
 // Turns system/sphParticlesDict into particles: a lattice of spacing dp,
 // fluid regions (shape, phase by name or by expression, initial U, p, rho)
-// and wall regions (a shape, or N layers outside sides of the domain box),
+// (optionally jittered off the lattice) and wall regions (a shape, or N
+// layers outside sides of the domain box),
 // with periodic directions fitted so that images tile exactly.
 // See doc/sphParticlesDict.md for every keyword.
 #include "Dictionary.H"
@@ -59,6 +60,7 @@ private:
         std::shared_ptr<VectorInitialValue> U;
         std::shared_ptr<ScalarInitialValue> p;
         std::shared_ptr<ScalarInitialValue> rho;  // null: from p through Tait
+        double jitter = 0;  // fluid: the lattice's disorder, in dp (LatticeJitter.H)
         std::size_t count = 0;
     };
 
