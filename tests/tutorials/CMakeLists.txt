@@ -3,6 +3,7 @@
 # the tutorial's own bound (the instability tutorials: both models reach the
 # end time and the instability grows).
 foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shearWave twoPhase/couetteStartup
+             twoPhase/layeredChannel
              multiphase/rayleighTaylor multiphase/kelvinHelmholtz
              openBoundaries/poiseuilleInletOutlet openBoundaries/oilWaterPipe)
     string(REPLACE "/" "_" name ${case})
@@ -18,7 +19,8 @@ endforeach()
 
 # The analysis scripts' own tests: synthetic runs with known errors, so that
 # a tutorial's figures rest on a script that is itself checked.
-foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteStartup.py)
+foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteStartup.py
+               twoPhase/analysis/test_layeredChannel.py)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME analysis_${name} COMMAND /usr/bin/python3 -B ${PROJECT_SOURCE_DIR}/tutorials/${script})
     set_tests_properties(analysis_${name} PROPERTIES LABELS analysis TIMEOUT 120)
