@@ -100,21 +100,16 @@ def plot(results, path):
     axP.set_xlabel("u_x [m/s]")
     axP.set_ylabel("distance from the moving wall [dp]")
     axP.set_title("Couette start-up, U = %.2f m/s, dp %.2f mm" % (U, 1e3 * dp))
-    for ax in (axM, axP):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    runTable.save_figure(fig, path)
+    runTable.save_figure(fig, path, (axM, axP))
 
 
 def main(argv):
     noPlot, maxErr, case, runs = runTable.options(
         argv, "--max-momentum-error", "couetteStartup.py [--no-plot] [--max-momentum-error E] caseDir run...", fail)
-    rows, results = [], []
-    for run in runs:
-        path = run if os.path.isabs(run) else os.path.join(case, run)
-        measured = measure(path)
+    rows = []
+    results = runTable.measured_runs(case, runs, measure)
+    for path, measured in results:
         series = measured[0]
-        results.append((path, measured))
         last = series[-1]
         rows += [s for s in series if abs(s["time"] - 0.5) < 1e-9 and s is not last] + [last]
         print("%-14s h %.1f dp, level %6g Pa, t = %.2f s: momentum %.3f of exact, profile error %.1f %% of U,"

@@ -97,21 +97,16 @@ def plot(results, path):
     axP.set_xlabel("u_x [m/s]")
     axP.set_ylabel("y [mm]")
     axP.set_title("profiles (dashed: each run's exact start), dp %.3f mm" % (1e3 * dp))
-    for ax in (axF, axP):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    runTable.save_figure(fig, path)
+    runTable.save_figure(fig, path, (axF, axP))
 
 
 def main(argv):
     noPlot, maxErr, case, runs = runTable.options(
         argv, "--max-flow-error", "layeredChannel.py [--no-plot] [--max-flow-error E] caseDir run...", fail)
-    rows, results = [], []
-    for run in runs:
-        path = run if os.path.isabs(run) else os.path.join(case, run)
-        measured = measure(path)
+    rows = []
+    results = runTable.measured_runs(case, runs, measure)
+    for path, measured in results:
         series = measured[0]
-        results.append((path, measured))
         last = series[-1]
         print("%-14s sampled at t = 0: water %.3f, oil %.3f of the exact flow rates"
               % (last["run"], measured[1][3], measured[1][4]))

@@ -1,9 +1,11 @@
-"""What the diagnostics' scripts (shearWave.py, couetteStartup.py) share:
-their command line, [--no-plot] [--<bound> E] caseDir run..., reading a
-run's set-up and its sampled profiles, and the validation.csv they write
-(one row per run, written atomically)."""
+"""What the diagnostics' scripts (shearWave.py, couetteStartup.py,
+layeredChannel.py) and their tests share: their command line,
+[--no-plot] [--<bound> E] caseDir run..., reading a run's set-up and its
+sampled profiles, the validation.csv they write (written atomically) and
+read back, their figures, and running a script as its tests do."""
 
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -41,11 +43,38 @@ def write_csv(rows, path):
     os.replace(tmp, path)
 
 
-def save_figure(fig, path):
-    """fig as a PNG at path, through a temporary file."""
+def read_csv(path):
+    """The rows of a CSV file that write_csv wrote, as dicts of strings."""
+    lines = open(path).read().split()
+    keys = lines[0].split(",")
+    return [dict(zip(keys, line.split(","))) for line in lines[1:]]
+
+
+def save_figure(fig, path, axes=()):
+    """fig as a PNG at path, through a temporary file; axes get a light
+    grid and a small legend first."""
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=120, bbox_inches="tight")
     os.replace(tmp, path)
+
+
+def measured_runs(case, runs, measure):
+    """[(path, measure(path))] of each run, a path relative to caseDir
+    unless absolute."""
+    out = []
+    for run in runs:
+        path = run if os.path.isabs(run) else os.path.join(case, run)
+        out.append((path, measure(path)))
+    return out
+
+
+def run_script(script, args):
+    """(exit status, stdout, stderr) of python script (a path) with args."""
+    p = subprocess.run([sys.executable, "-B", script] + list(args), capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
 
 
 def script_failure(script):
@@ -65,6 +94,14 @@ def set_up(run, pick, fail):
         return pick(spd, phases)
     except (OSError, KeyError, ValueError, IndexError, foamdict.FoamDictError) as e:
         fail("%s: cannot read the set-up: %s" % (run, e))
+
+
+def write_sampled_profile(run, t, y, u):
+    """postProcessing/profile/<t>/across_U.xy as the sets function object
+    writes it (y, u_x, 0, 0): the tests' synthetic runs."""
+    out = os.path.join(run, "postProcessing", "profile", "%g" % t)
+    os.makedirs(out)
+    np.savetxt(os.path.join(out, "across_U.xy"), np.column_stack([y, u, 0 * u, 0 * u]))
 
 
 def sampled_profiles(run, fail):

@@ -92,9 +92,7 @@ def plot(curves, path):
     ax.set_xlabel("t [s]")
     ax.set_ylabel("mode amplitude / U")
     ax.set_title("shear wave, dp 0.65 mm, water: SPH against exp(-nu k^2 t)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    runTable.save_figure(fig, path)
+    runTable.save_figure(fig, path, (ax,))
 
 
 def main(argv):

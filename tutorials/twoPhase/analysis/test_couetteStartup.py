@@ -14,7 +14,6 @@ when all pass.
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -25,6 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import couetteStartup   # noqa: E402
+import runTable         # noqa: E402
 
 CASE = os.path.join(HERE, "..", "couetteStartup")
 H, U, NU = 0.02, 0.36, 1e-6
@@ -59,17 +59,12 @@ def make_run(root, name, scale):
         shutil.copytree(os.path.join(CASE, d), os.path.join(run, d))
     y = rows()
     for t in (0.05, 0.25, 0.5):
-        out = os.path.join(run, "postProcessing", "profile", "%g" % t)
-        os.makedirs(out)
-        u = scale * images(y, t)
-        np.savetxt(os.path.join(out, "across_U.xy"), np.column_stack([y, u, 0 * u, 0 * u]))
+        runTable.write_sampled_profile(run, t, y, scale * images(y, t))
     return run
 
 
 def analyse(args):
-    p = subprocess.run([sys.executable, "-B", os.path.join(HERE, "couetteStartup.py")] + args,
-                       capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    return runTable.run_script(os.path.join(HERE, "couetteStartup.py"), args)
 
 
 def test_script_on_synthetic_runs():
@@ -79,9 +74,7 @@ def test_script_on_synthetic_runs():
         slow = make_run(root, "scaled_p0", 0.6)
         rc, out, err = analyse(["--no-plot", root, good, slow])
         assert rc == 0, (rc, out, err)
-        lines = open(os.path.join(root, "validation.csv")).read().split()
-        keys = lines[0].split(",")
-        table = [dict(zip(keys, line.split(","))) for line in lines[1:]]
+        table = runTable.read_csv(os.path.join(root, "validation.csv"))
         assert [(r["run"], float(r["time"])) for r in table] == [("exact_p0", 0.5), ("scaled_p0", 0.5)]
         e, s = table
         assert abs(float(e["momentumRatio"]) - 1) < 1e-4 and float(e["profileError"]) < 1e-4

@@ -16,7 +16,6 @@ OK when all pass.
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -28,6 +27,7 @@ sys.path.insert(0, HERE)
 
 import exact      # noqa: E402
 import foamdict   # noqa: E402
+import runTable   # noqa: E402
 
 CASE = os.path.join(HERE, "..", "layeredChannel")
 
@@ -69,21 +69,16 @@ def make_run(root, name, waterScale):
     y = (np.arange(31) + 0.5) * dp
     u0 = np.array([flow.u(v - 0.5 * H) for v in y])
     for t in (0, 0.5, 1.0):
-        out = os.path.join(run, "postProcessing", "profile", "%g" % t)
-        os.makedirs(out)
         u = u0.copy()
         if t > 0:
-            water = y < a
-            u[water] *= waterScale
+            u[y < a] *= waterScale
             u[0] = u0[0] * (2 - waterScale)     # the first row faster as the layer slows
-        np.savetxt(os.path.join(out, "across_U.xy"), np.column_stack([y, u, 0 * u, 0 * u]))
+        runTable.write_sampled_profile(run, t, y, u)
     return run
 
 
 def analyse(args):
-    p = subprocess.run([sys.executable, "-B", os.path.join(HERE, "layeredChannel.py")] + args,
-                       capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    return runTable.run_script(os.path.join(HERE, "layeredChannel.py"), args)
 
 
 def test_script_on_synthetic_runs():
@@ -93,9 +88,7 @@ def test_script_on_synthetic_runs():
         slow = make_run(root, "blunted", 0.8)
         rc, out, err = analyse(["--no-plot", root, good, slow])
         assert rc == 0, (rc, out, err)
-        lines = open(os.path.join(root, "validation.csv")).read().split()
-        keys = lines[0].split(",")
-        table = [dict(zip(keys, line.split(","))) for line in lines[1:]]
+        table = runTable.read_csv(os.path.join(root, "validation.csv"))
         assert [(r["run"], float(r["time"])) for r in table] == [("steady", 0.5), ("steady", 1), ("blunted", 0.5),
                                                                 ("blunted", 1)], table
         s, b = table[1], table[3]
