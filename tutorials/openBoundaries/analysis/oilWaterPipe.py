@@ -14,10 +14,14 @@ steadyState window).
 - the pressure drop per metre along the centre line (least squares over the
   middle 80 % of the pipe, from the `pressure` set, averaged in time);
 - the pattern measures: the interface roughness (standard deviation of the
-  binned interface height over the downstream half, in D) and the share of
-  dispersed particles (all neighbours within 2 dp of the other phase), and
-  a pattern name from them (thresholds in PATTERN; a first criterion, not
-  calibrated against the experiments);
+  binned interface height over the downstream half, in D), the interface
+  crossings per station line (the crossings of the sampled water
+  fraction from one phase to the other, CROSSING: their time mean, and
+  the share of lines crossed exactly once, 1 for stratified layers), the share of dispersed particles (all neighbours within 2 dp
+  of the other phase; SPH only) and of smeared cells (interFoam only), and
+  a pattern name from that share and the roughness, the same criterion
+  for both codes (thresholds in PATTERN; a first criterion, not calibrated
+  against the experiments);
 - the particle count over the run;
 - the streamwise velocity across the pipe at the three stations (the
   `stations` sets, averaged in time), its peak per station in the row,
@@ -70,8 +74,10 @@ for _family, _module in (("multiphase", "sphFields.py"), ("twoPhase", "exact.py"
 import exact      # noqa: E402
 import sphFields  # noqa: E402
 
-# (dispersed share, roughness/D) thresholds of the pattern names
-PATTERN = {"dispersed": 0.05, "wavy": 0.05}
+# Thresholds of the pattern names (patternName): the share of station lines
+# crossed exactly once by the interface below which the flow is dispersed,
+# and the roughness (in D) above which a stratified flow is wavy.
+PATTERN = {"stratified": 0.9, "wavy": 0.05}
 # the largest share of its particles a sound run gains or loses (--test)
 COUNT_TOLERANCE = 0.02
 # Time means span the run's last half, at most its last AVERAGE_SECONDS:
@@ -237,26 +243,81 @@ def velocityStations(run):
 HEIGHTS = {}
 
 
-def stationWaterHeights(run, D):
-    """The water height at each station against time: D times the mean
-    water fraction across the pipe on the `stations` lines (SPH: one minus
-    the Shepard-interpolated phase index, oil 1; interFoam: alpha.water),
-    at every sampled time. {mm: (times, heights)}."""
+def stationWaterFractions(run, times=None):
+    """(t, station in mm, y, water fraction) of every sampled time (or of
+    the given time directories) on the `stations` lines (SPH: one minus
+    the Shepard-interpolated phase index, oil 1; interFoam: alpha.water)."""
     sdir = os.path.join(run, "postProcessing", "stations")
-    out = {}
-    for tp in sampledTimes(sdir):
-        for f in glob.glob(os.path.join(sdir, tp, "x*_*.xy")):
+    for tp in (sampledTimes(sdir) if times is None else times):
+        for f in sorted(glob.glob(os.path.join(sdir, tp, "x*_*.xy"))):
             m = re.match(r"x(\d+)_(phase|alpha\.water)\.xy", os.path.basename(f))
             if not m:
                 continue
             d = np.loadtxt(f)
             water = np.clip(1 - d[:, 1], 0, 1) if m.group(2) == "phase" else np.clip(d[:, 1], 0, 1)
-            y = d[:, 0]
-            height = np.sum(0.5 * (water[1:] + water[:-1]) * np.diff(y)) / (y[-1] - y[0]) * D
-            out.setdefault(int(m.group(1)), ([], []))
-            out[int(m.group(1))][0].append(float(tp))
-            out[int(m.group(1))][1].append(height)
+            yield float(tp), int(m.group(1)), d[:, 0], water
+
+
+def stationWaterHeights(run, D):
+    """The water height at each station against time: D times the mean
+    water fraction across the pipe on the `stations` lines, at every
+    sampled time. {mm: (times, heights)}."""
+    out = {}
+    for t, mm, y, water in stationWaterFractions(run):
+        height = np.sum(0.5 * (water[1:] + water[:-1]) * np.diff(y)) / (y[-1] - y[0]) * D
+        out.setdefault(mm, ([], []))
+        out[mm][0].append(t)
+        out[mm][1].append(height)
     return {mm: (np.array(t), np.array(h)) for mm, (t, h) in out.items()}
+
+
+# A crossing of the interface along a station line: the water fraction
+# passing from below CROSSING[0] to above CROSSING[1] or back (a Schmitt
+# trigger, so that an interpolated fraction wavering about 1/2 at one
+# interface counts once).
+CROSSING = (0.25, 0.75)
+
+
+def crossings(water):
+    """How many times a profile of the water fraction crosses from one
+    phase to the other."""
+    state, n = None, 0
+    for w in water:
+        now = "water" if w > CROSSING[1] else ("oil" if w < CROSSING[0] else state)
+        if state is not None and now != state:
+            n += 1
+        state = now
+    return n
+
+
+def crossingsSelfCheck():
+    failures = []
+    for profile, want in (([1, 1, 0.9, 0.1, 0, 0], 1), ([1, 0.55, 0.45, 0.52, 0.48, 0], 1),
+                          ([1, 0, 1, 1, 0, 0], 3), ([1, 1, 1], 0), ([0.5, 0.5], 0)):
+        if crossings(profile) != want:
+            failures.append("crossings(%s) = %d, not %d" % (profile, crossings(profile), want))
+    return failures
+
+
+def addInterfaceCrossings(row, run):
+    """The interface crossings per station line over the averaged sampled
+    times and the stations: their mean, and the share of lines crossed
+    exactly once (stratifiedShare: 1 for layers that span every station;
+    below where a phase breaks into drops or patches, which a line crosses
+    twice or more, or misses). The same measure in both codes, from the
+    same sets."""
+    counts = [crossings(w) for _, _, _, w in
+              stationWaterFractions(run, averagedTimes(os.path.join(run, "postProcessing", "stations")))]
+    if counts:
+        row["interfaceCrossings"] = round(float(np.mean(counts)), 3)
+        row["stratifiedShare"] = round(float(np.mean([c == 1 for c in counts])), 3)
+
+
+def patternName(row):
+    """The pattern by the measured criteria (PATTERN), the same for both codes."""
+    if row.get("stratifiedShare", 1) < PATTERN["stratified"]:
+        return "dispersed"
+    return "wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"
 
 
 def addStationHeights(row, run, D):
@@ -365,6 +426,8 @@ def analyseInterFoam(case, run, plot):
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
     addStationHeights(row, run, D)
+    addInterfaceCrossings(row, run)
+    row["pattern"] = patternName(row)
     logPath = os.path.join(run, "log.interFoam")
     if os.path.isfile(logPath):
         clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", open(logPath).read())
@@ -500,11 +563,11 @@ def analyse(case, run, plot):
         row["interfaceHeight_x%g" % round(xs * 1000)] = round(float(np.interp(xs, xc, h) * D), 6)
     row["roughness"] = round(float(np.nanstd(h[down])), 4)
     row["dispersedShare"] = round(dispersedShare(x, phase, dp), 4)
-    row["pattern"] = ("dispersed" if row["dispersedShare"] > PATTERN["dispersed"]
-                      else ("wavy stratified" if row["roughness"] > PATTERN["wavy"] else "smooth stratified"))
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
     addStationHeights(row, run, D)
+    addInterfaceCrossings(row, run)
+    row["pattern"] = patternName(row)
     addDeveloped(row, par)
     if plot:
         pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
@@ -517,7 +580,7 @@ def writeComparison(case, rows):
     twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma]),
     and the developed laminar state of the case where it defines the measure."""
     byName = {r["run"]: r for r in rows}
-    keys = ["holdupDownstream", "roughness", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
+    keys = ["holdupDownstream", "roughness", "interfaceCrossings", "stratifiedShare", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
         + sorted(k for k in rows[0] if k.startswith("meanWaterHeight_x")) \
         + sorted((k for k in rows[0] if k.startswith("Umax_x")), key=lambda k: int(k[6:]))
     out = []
@@ -611,7 +674,8 @@ def main(argv):
         print(__doc__)
         return 1
     case, runs = args[0], args[1:]
-    rows, series, failures = [], {}, massFlowsSelfCheck() + referenceSelfCheck() if test else []
+    rows, series, failures = [], {}, \
+        massFlowsSelfCheck() + referenceSelfCheck() + crossingsSelfCheck() if test else []
     for run in runs:
         row, s, f = analyse(case, run, plot)
         rows.append(row)
