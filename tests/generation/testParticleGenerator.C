@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 using namespace sph;
 
@@ -267,6 +268,17 @@ walls { w { layers 2; sides (yMin); phase heavy; } }
     }
     EXPECT_GT(largest, 0.015);           // the offsets fill their range
     EXPECT_GT(distinctOffsets.size(), 40u);  // and differ from point to point
+
+    // the summary says which region is jittered
+    const Dictionary dict = Dictionary::parse(text, "sphParticlesDict");
+    const PhaseProperties props(Dictionary::parse(twoPhases, "phaseProperties"));
+    ParticleGenerator g(dict, props);
+    std::ostringstream summary;
+    g.printSummary(summary, g.generate());
+    const std::string out = summary.str();
+    EXPECT_NE(out.find("bottom"), std::string::npos) << out;
+    EXPECT_NE(out.find("(jittered by up to 0.2 dp)"), std::string::npos) << out;
+    EXPECT_EQ(out.find("jittered"), out.rfind("jittered")) << out;  // only that region
 }
 
 // ---- refused inputs: each names the keyword and its line

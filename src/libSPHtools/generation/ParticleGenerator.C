@@ -405,7 +405,12 @@ void ParticleGenerator::printSummary(std::ostream& os, const ParticleFields& f) 
     for (const auto& r : regions_)
     {
         os << "    " << std::left << std::setw(20) << r.name << std::setw(12) << kindName(static_cast<ParticleKind>(r.kind))
-           << std::right << std::setw(12) << r.count << '\n';
+           << std::right << std::setw(12) << r.count;
+        if (r.jitter > 0)
+        {
+            os << "   (jittered by up to " << r.jitter << " dp)";
+        }
+        os << '\n';
     }
     os << "\nParticles by kind:\n";
     const auto byKind = f.countByKind();
