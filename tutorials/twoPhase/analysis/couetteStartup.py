@@ -111,7 +111,7 @@ def main(argv):
     for path, measured in results:
         series = measured[0]
         last = series[-1]
-        rows += [s for s in series if abs(s["time"] - 0.5) < 1e-9 and s is not last] + [last]
+        rows += runTable.rows_at(series, (0.5,))
         print("%-14s h %.1f dp, level %6g Pa, t = %.2f s: momentum %.3f of exact, profile error %.1f %% of U,"
               " u_x on rows 1 / 2 / 4 from the moving wall %.3f / %.3f / %.3f (exact %.3f / %.3f / %.3f) m/s"
               % (last["run"], last["hByDp"], last["pressureLevel"], last["time"], last["momentumRatio"],
@@ -120,14 +120,11 @@ def main(argv):
     runTable.write_csv(rows, os.path.join(case, "validation.csv"))
     if not noPlot:
         plot(results, os.path.join(case, "startup.png"))
-    if maxErr is not None:
-        bad = [m[0][-1] for _, m in results if not abs(m[0][-1]["momentumRatio"] - 1) <= maxErr]
-        for r in bad:
-            print("FAILED: %s carries %.3f of the exact momentum at t = %.2f s (bound 1 +- %.2f)"
-                  % (r["run"], r["momentumRatio"], r["time"], maxErr))
-        if bad:
-            return 1
-    return 0
+    if maxErr is None:
+        return 0
+    return runTable.failed(["%s carries %.3f of the exact momentum at t = %.2f s (bound 1 +- %.2f)"
+                            % (r["run"], r["momentumRatio"], r["time"], maxErr)
+                            for r in (m[0][-1] for _, m in results) if not abs(r["momentumRatio"] - 1) <= maxErr])
 
 
 if __name__ == "__main__":

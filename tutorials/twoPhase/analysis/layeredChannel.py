@@ -110,7 +110,7 @@ def main(argv):
         last = series[-1]
         print("%-14s sampled at t = 0: water %.3f, oil %.3f of the exact flow rates"
               % (last["run"], measured[1][3], measured[1][4]))
-        rows += [s for s in series if min(abs(s["time"] - 0.5), abs(s["time"] - 1)) < 1e-9 and s is not last] + [last]
+        rows += runTable.rows_at(series, (0.5, 1))
         print("%-14s h %.1f dp, level %6g Pa, t = %.2f s: flow rate water %.3f, oil %.3f of t = 0, peak %.3f,"
               " profile error %.1f %% of the peak, first water row %.2f of t = 0"
               % (last["run"], last["hByDp"], last["pressureLevel"], last["time"], last["waterFlowRatio"],
@@ -118,14 +118,11 @@ def main(argv):
     runTable.write_csv(rows, os.path.join(case, "validation.csv"))
     if not noPlot:
         plot(results, os.path.join(case, "layers.png"))
-    if maxErr is not None:
-        bad = [(m[0][-1], k) for _, m in results for k in ("waterFlowRatio", "oilFlowRatio")
-               if not abs(m[0][-1][k] - 1) <= maxErr]
-        for r, k in bad:
-            print("FAILED: %s: %s %.4f at t = %.2f s (bound 1 +- %g)" % (r["run"], k, r[k], r["time"], maxErr))
-        if bad:
-            return 1
-    return 0
+    if maxErr is None:
+        return 0
+    return runTable.failed(["%s: %s %.4f at t = %.2f s (bound 1 +- %g)" % (r["run"], k, r[k], r["time"], maxErr)
+                            for r in (m[0][-1] for _, m in results) for k in ("waterFlowRatio", "oilFlowRatio")
+                            if not abs(r[k] - 1) <= maxErr])
 
 
 if __name__ == "__main__":

@@ -1,10 +1,12 @@
 """What the diagnostics' scripts (shearWave.py, couetteStartup.py,
 layeredChannel.py) and their tests share: their command line,
 [--no-plot] [--<bound> E] caseDir run..., reading a run's set-up and its
-sampled profiles, the validation.csv they write (written atomically) and
-read back, their figures, and running a script as its tests do."""
+sampled profiles, the rows of validation.csv they pick and write
+(atomically), their bounds' failures, their figures, and the synthetic
+runs and script calls of their tests."""
 
 import os
+import shutil
 import subprocess
 import sys
 
@@ -43,11 +45,18 @@ def write_csv(rows, path):
     os.replace(tmp, path)
 
 
-def read_csv(path):
-    """The rows of a CSV file that write_csv wrote, as dicts of strings."""
-    lines = open(path).read().split()
-    keys = lines[0].split(",")
-    return [dict(zip(keys, line.split(","))) for line in lines[1:]]
+def rows_at(series, times):
+    """The rows of a run's series (dicts with "time") at the given times,
+    then its last row once."""
+    last = series[-1]
+    return [s for s in series if s is not last and min(abs(s["time"] - t) for t in times) < 1e-9] + [last]
+
+
+def failed(messages):
+    """1 after printing each message as a FAILED line, 0 when there are none."""
+    for m in messages:
+        print("FAILED: " + m)
+    return 1 if messages else 0
 
 
 def save_figure(fig, path, axes=()):
@@ -69,6 +78,16 @@ def measured_runs(case, runs, measure):
         path = run if os.path.isabs(run) else os.path.join(case, run)
         out.append((path, measure(path)))
     return out
+
+
+def synthetic_run(case, root, name):
+    """root/runs/name holding a copy of case's system/ and constant/: a
+    test's run, whose samples the test then writes."""
+    run = os.path.join(root, "runs", name)
+    os.makedirs(run)
+    for d in ("system", "constant"):
+        shutil.copytree(os.path.join(case, d), os.path.join(run, d))
+    return run
 
 
 def run_script(script, args):

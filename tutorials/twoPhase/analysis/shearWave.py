@@ -110,14 +110,11 @@ def main(argv):
     runTable.write_csv(rows, os.path.join(case, "validation.csv"))
     if not noPlot:
         plot(curves, os.path.join(case, "decay.png"))
-    if maxErr is not None:
-        bad = [r for r in rows if not (abs(r["rateError"]) <= maxErr)]
-        for r in bad:
-            print("FAILED: %s decays at %.4f 1/s, %+.0f %% from the viscous %.4f (bound %.0f %%)"
-                  % (r["run"], r["decayRate"], 100 * r["rateError"], r["viscousRate"], 100 * maxErr))
-        if bad:
-            return 1
-    return 0
+    if maxErr is None:
+        return 0
+    return runTable.failed(["%s decays at %.4f 1/s, %+.0f %% from the viscous %.4f (bound %.0f %%)"
+                            % (r["run"], r["decayRate"], 100 * r["rateError"], r["viscousRate"], 100 * maxErr)
+                            for r in rows if not (abs(r["rateError"]) <= maxErr)])
 
 
 if __name__ == "__main__":

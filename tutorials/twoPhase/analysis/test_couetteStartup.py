@@ -25,6 +25,7 @@ sys.path.insert(0, HERE)
 
 import couetteStartup   # noqa: E402
 import runTable         # noqa: E402
+import validate         # noqa: E402
 
 CASE = os.path.join(HERE, "..", "couetteStartup")
 H, U, NU = 0.02, 0.36, 1e-6
@@ -53,10 +54,7 @@ def test_series_against_images():
 
 
 def make_run(root, name, scale):
-    run = os.path.join(root, "runs", name)
-    os.makedirs(run)
-    for d in ("system", "constant"):
-        shutil.copytree(os.path.join(CASE, d), os.path.join(run, d))
+    run = runTable.synthetic_run(CASE, root, name)
     y = rows()
     for t in (0.05, 0.25, 0.5):
         runTable.write_sampled_profile(run, t, y, scale * images(y, t))
@@ -74,7 +72,7 @@ def test_script_on_synthetic_runs():
         slow = make_run(root, "scaled_p0", 0.6)
         rc, out, err = analyse(["--no-plot", root, good, slow])
         assert rc == 0, (rc, out, err)
-        table = runTable.read_csv(os.path.join(root, "validation.csv"))
+        table = validate.read_csv(os.path.join(root, "validation.csv"))
         assert [(r["run"], float(r["time"])) for r in table] == [("exact_p0", 0.5), ("scaled_p0", 0.5)]
         e, s = table
         assert abs(float(e["momentumRatio"]) - 1) < 1e-4 and float(e["profileError"]) < 1e-4

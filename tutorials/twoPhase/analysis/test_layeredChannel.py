@@ -28,6 +28,7 @@ sys.path.insert(0, HERE)
 import exact      # noqa: E402
 import foamdict   # noqa: E402
 import runTable   # noqa: E402
+import validate   # noqa: E402
 
 CASE = os.path.join(HERE, "..", "layeredChannel")
 
@@ -62,10 +63,7 @@ def test_initial_expression_is_the_exact_profile():
 
 def make_run(root, name, waterScale):
     spd, H, a, dp, flow = case_flow()
-    run = os.path.join(root, "runs", name)
-    os.makedirs(run)
-    for d in ("system", "constant"):
-        shutil.copytree(os.path.join(CASE, d), os.path.join(run, d))
+    run = runTable.synthetic_run(CASE, root, name)
     y = (np.arange(31) + 0.5) * dp
     u0 = np.array([flow.u(v - 0.5 * H) for v in y])
     for t in (0, 0.5, 1.0):
@@ -88,7 +86,7 @@ def test_script_on_synthetic_runs():
         slow = make_run(root, "blunted", 0.8)
         rc, out, err = analyse(["--no-plot", root, good, slow])
         assert rc == 0, (rc, out, err)
-        table = runTable.read_csv(os.path.join(root, "validation.csv"))
+        table = validate.read_csv(os.path.join(root, "validation.csv"))
         assert [(r["run"], float(r["time"])) for r in table] == [("steady", 0.5), ("steady", 1), ("blunted", 0.5),
                                                                 ("blunted", 1)], table
         s, b = table[1], table[3]
@@ -109,9 +107,7 @@ def test_script_on_synthetic_runs():
         rc, out, err = analyse(["--no-plot", "--max-flow-error", "0.05", root, good, slow])
         assert rc == 1 and "FAILED: blunted: waterFlowRatio" in out and "FAILED: steady" not in out, (rc, out)
         # a run without samples, or without one at t = 0, is an error, not a pass
-        empty = os.path.join(root, "runs", "empty")
-        for d in ("system", "constant"):
-            shutil.copytree(os.path.join(good, d), os.path.join(empty, d))
+        empty = runTable.synthetic_run(CASE, root, "empty")
         rc, out, err = analyse(["--no-plot", root, empty])
         assert rc == 1 and "no postProcessing/profile" in err, (rc, err)
         shutil.rmtree(os.path.join(good, "postProcessing", "profile", "0"))
