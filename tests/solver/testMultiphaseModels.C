@@ -1,12 +1,14 @@
 // Particle shifting (eqs. 14-16) and the variable smoothing length
 // (eqs. 17-22): the functions against hand values, the passes on periodic
-// lattices (uniform, one particle displaced, randomly perturbed, two phases).
+// lattices (uniform, one particle displaced, randomly perturbed, two phases);
+// XSPH advection's smoothing sum, computed in the same pass.
 #include "CellList.H"
 #include "DistributionPasses.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
 #include "VariableSmoothingLength.H"
 #include "WendlandC2Kernel.H"
+#include "XsphAdvection.H"
 
 #include <gtest/gtest.h>
 
@@ -306,4 +308,122 @@ TEST(ParticleShifting, interfaceNormalPointsToTheOtherPhase)
     EXPECT_LT(normal[L.at(4, 6)].y, 0);
     EXPECT_NEAR(normal[L.at(4, 5)].x, 0, 1e-9);
     EXPECT_EQ(mag(normal[L.at(4, 3)]), 0.0);  // beyond the kernel from both interfaces
+}
+
+// XSPH advection (XsphAdvection.H): the smoothing sum by hand, nothing for
+// a uniform flow, little for a smooth shear wave, most of a particle-scale
+// (checkerboard) velocity, walls left out, and no net displacement.
+TEST(XsphAdvection, termAndDisplacementByHand)
+{
+    const Vector t = xsphTerm(2.0, 900, 1100, 3.0, Vector(1, -2, 0));
+    // 2 * 2 / 2000 * 3 = 0.006 times u_j - u_i
+    EXPECT_NEAR(t.x, 0.006, 1e-15);
+    EXPECT_NEAR(t.y, -0.012, 1e-15);
+    const Vector d = xsphDisplacement(0.5, 1e-3, Vector(4, 0, 0));
+    EXPECT_NEAR(d.x, 2e-3, 1e-15);
+    EXPECT_EQ(d.y, 0.0);
+}
+
+namespace
+{
+
+// The XSPH sums of a lattice's velocity field (the shifting pass with only
+// the xsph output asked for besides its two required ones).
+std::vector<Vector> xsphSums(Lattice& L)
+{
+    const RateInputs in = L.inputs();
+    std::vector<Vector> gradC(L.x.size()), sum(L.x.size());
+    std::vector<double> divR(L.x.size());
+    shiftingGradientPass<K2>(L.cells, L.x, in, 1.3 * L.dp, {gradC.data(), divR.data(), nullptr, nullptr, sum.data()});
+    return sum;
+}
+
+} // namespace
+
+TEST(XsphAdvection, uniformFlowIsNotSmoothed)
+{
+    Lattice L(12, 0.01);
+    for (auto& u : L.u)
+    {
+        u = Vector(0.3, -0.1, 0);
+    }
+    for (const Vector& s : xsphSums(L))
+    {
+        EXPECT_NEAR(mag(s), 0.0, 1e-14);
+    }
+}
+
+TEST(XsphAdvection, keepsASmoothShearWaveAndRemovesMostOfAParticleScaleMode)
+{
+    // u_x = U sin(k y), k h = 0.34: the sum is the kernel average minus u_i,
+    // of order (k h)^2 U; the checkerboard U (-1)^(i+j) is the shortest
+    // wave the lattice carries, and its average is nearly -u_i away from u_i.
+    Lattice L(24, 0.01);
+    const double U = 0.5, k = 2 * M_PI / (24 * L.dp);
+    for (std::size_t i = 0; i < L.x.size(); ++i)
+    {
+        L.u[i] = Vector(U * std::sin(k * L.x[i].y), 0, 0);
+    }
+    for (const Vector& s : xsphSums(L))
+    {
+        EXPECT_LT(mag(s), 0.05 * U);
+    }
+    for (int j = 0; j < L.n; ++j)
+        for (int i = 0; i < L.n; ++i)
+        {
+            L.u[L.at(i, j)] = Vector(U * ((i + j) % 2 ? -1 : 1), 0, 0);
+        }
+    const std::vector<Vector> sum = xsphSums(L);
+    for (std::size_t i = 0; i < L.x.size(); ++i)
+    {
+        // opposite to u_i and more than half of it: epsilon = 1 removes most of the mode
+        EXPECT_LT(sum[i].x / L.u[i].x, -0.5) << i;
+        EXPECT_GT(sum[i].x / L.u[i].x, -1.5) << i;
+        EXPECT_NEAR(sum[i].y, 0.0, 1e-12) << i;
+    }
+}
+
+TEST(XsphAdvection, wallsAreLeftOutAndTheNetDisplacementIsZero)
+{
+    // Random velocities; the bottom rows are walls moving fast: they add
+    // nothing to the fluid's sums, and sum_i m_i (sum of i) is zero.
+    Lattice L(12, 0.01);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> d(-1, 1);
+    for (auto& u : L.u)
+    {
+        u = Vector(d(rng), d(rng), 0);
+    }
+    std::vector<Vector> before = xsphSums(L);
+    for (int i = 0; i < L.n; ++i)
+    {
+        L.kind[L.at(i, 0)] = static_cast<int>(ParticleKind::wall);
+        L.u[L.at(i, 0)] = Vector(10, 0, 0);
+    }
+    const std::vector<Vector> withWalls = xsphSums(L);
+    Vector net;
+    for (int j = 0; j < L.n; ++j)
+        for (int i = 0; i < L.n; ++i)
+        {
+            const std::size_t s = L.at(i, j);
+            if (j == 0)
+            {
+                EXPECT_EQ(mag(withWalls[s]), 0.0);  // walls get no sum
+                continue;
+            }
+            net += L.m[s] * withWalls[s];
+            // rows beyond the wall row's reach see the same sums as before
+            if (j >= 4 && j <= L.n - 4)
+            {
+                EXPECT_NEAR(withWalls[s].x, before[s].x, 1e-12) << s;
+            }
+        }
+    EXPECT_LT(mag(net), 1e-12 * L.m[0] * L.x.size());
+    // without walls too
+    Vector netAll;
+    for (std::size_t s = 0; s < L.x.size(); ++s)
+    {
+        netAll += L.m[s] * before[s];
+    }
+    EXPECT_LT(mag(netAll), 1e-12 * L.m[0] * L.x.size());
 }

@@ -209,3 +209,75 @@ TEST_P(WaterAirTank, staysStillForOneSecond)
 
 INSTANTIATE_TEST_SUITE_P(Solver, WaterAirTank, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "shifting" : "noShifting"; });
+
+// XSPH advection through the whole step (XsphAdvection.H): it moves
+// positions only, so momentum is kept as without it; its pair weight is
+// symmetric, so the particles' mass-weighted displacement is still the
+// momentum times the time (sum m_i dx_i = P t to round-off, whatever the
+// smoothing does to each path); and it does change the paths.
+TEST(XsphAdvection, movesTheCentreOfMassWithTheMomentumAndChangesThePaths)
+{
+    const double dp = 0.05;
+    SolverSettings s = multiphaseSettings(false, false, 1.3 * dp);
+    s.periodic.periodic = {{true, true, false}};
+    s.periodic.min = Vector(0, 0, 0);
+    s.periodic.max = Vector(1, 1, 0);
+    s.phases.n = 2;
+    const double B = 1000 * 100 / 7.0;
+    s.phases.phase[0] = phaseWithB(1000, 7, B, 0.1);
+    s.phases.phase[1] = phaseWithB(1800, 7, B, 0.1);
+    s.phaseNames = {"light", "heavy"};
+    ParticleFields start = sph::testing::disorderedTwoPhaseBox(s, 11, 0.5, s.h0);
+    start.extraVectors["x0"] = start.position;
+    start.extraScalars["id"].resize(start.size());
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        start.extraScalars["id"][i] = static_cast<double>(i);
+    }
+    // the shortest periodic image of a displacement
+    const auto image = [](Vector d) {
+        d.x -= std::round(d.x);
+        d.y -= std::round(d.y);
+        return d;
+    };
+    // final positions by id
+    const auto endPositions = [&](const SPHSystem& sys) {
+        std::vector<Vector> x(sys.size());
+        for (std::size_t i = 0; i < sys.size(); ++i)
+        {
+            x[static_cast<std::size_t>(sys.fields().extraScalars.at("id")[i])] = sys.fields().position[i];
+        }
+        return x;
+    };
+
+    SolverSettings sx = s;
+    sx.xsph = true;
+    sx.xsphEpsilon = 1;
+    SPHSystem with(start, sx), without(start, s);
+    const auto [P, scale] = sph::testing::momentumAndScale(with.fields());
+    const double t = run(with, 0.05);
+    run(without, 0.05);
+    const auto [Pend, scaleEnd] = sph::testing::momentumAndScale(with.fields());
+    EXPECT_NEAR(Pend.x, P.x, 1e-12 * scale);
+    EXPECT_NEAR(Pend.y, P.y, 1e-12 * scale);
+
+    Vector moved;
+    double mass = 0;
+    const ParticleFields& f = with.fields();
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+        moved += f.mass[i] * image(f.position[i] - f.extraVectors.at("x0")[i]);
+        mass += f.mass[i];
+    }
+    const double travel = scale / mass * t;  // the displacement of the mean speed
+    EXPECT_NEAR(moved.x, P.x * t, 1e-9 * mass * travel);
+    EXPECT_NEAR(moved.y, P.y * t, 1e-9 * mass * travel);
+
+    const std::vector<Vector> a = endPositions(with), b = endPositions(without);
+    double largest = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        largest = std::max(largest, mag(image(a[i] - b[i])));
+    }
+    EXPECT_GT(largest, 1e-3 * dp) << "XSPH changed no path";
+}

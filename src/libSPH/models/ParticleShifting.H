@@ -79,13 +79,15 @@ struct ShiftingCoefficients
 };
 
 // What the shifting pass writes per particle; a null pointer is not written
-// (normal: the tangential option only; gradU: correctVelocity only).
+// (normal: the tangential option only; gradU: correctVelocity only; xsph:
+// advectionVelocity xsph only, XsphAdvection.H).
 struct ShiftingOutputs
 {
     Vector* gradC = nullptr;
     double* divR = nullptr;
     Vector* normal = nullptr;
     VelocityGradient* gradU = nullptr;
+    Vector* xsph = nullptr;
 };
 
 // Eq. 14: the shift of particle i over a step dt; normal: n_i (zero away

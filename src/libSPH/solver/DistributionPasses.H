@@ -47,7 +47,8 @@ void pilotDensityPass(const CellList& cells, const std::vector<Vector>& x, const
 }
 
 // gradC[i] and divR[i] for every fluid particle, with the pair mean h;
-// where not null, the interface normal towards the other phase and grad u.
+// where not null, the interface normal towards the other phase, grad u and
+// XSPH's smoothing sum.
 template<class K>
 void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in, double hMax,
                           const ShiftingOutputs& out)
@@ -57,7 +58,8 @@ void shiftingGradientPass(const CellList& cells, const std::vector<Vector>& x, c
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr),
+        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr,
+                                                         out.xsph != nullptr),
                               out);
     }
 }

@@ -15,6 +15,7 @@
 #include "ParticleKind.H"
 #include "ParticleRates.H"
 #include "ParticleShifting.H"
+#include "XsphAdvection.H"
 #include "PressureTerm.H"
 #include "SurfaceTension.H"
 #include "TaitEquationOfState.H"
@@ -206,14 +207,16 @@ struct ShiftingGradient
     double divR = 0;
     Vector normal;  // towards the other phase
     VelocityGradient gradU;
+    Vector xsph;    // the XSPH smoothing sum
 };
 
 // Shifting: grad C (eq. 16), div r, the interface normal and grad u (from
 // every neighbour, walls at their velocity) of fluid particle i with the
-// pair mean h; zeros for the others.
+// pair mean h, and XSPH's smoothing sum (over the neighbours that are not
+// walls); zeros for the others.
 template<class K>
 SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax,
-                                           bool withNormal, bool withVelocityGradient)
+                                           bool withNormal, bool withVelocityGradient, bool withXsph = false)
 {
     ShiftingGradient s;
     const PackedParticle self = P[i];
@@ -241,6 +244,10 @@ SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, con
         {
             addVelocityGradientTerm(s.gradU, Vj, pj.u - self.u, gradW);
         }
+        if (withXsph && !isBoundaryKind(pj.kind))
+        {
+            s.xsph += xsphTerm(pj.m, self.rho, pj.rho, K::W(r, hij), pj.u - self.u);
+        }
     });
     return s;
 }
@@ -257,6 +264,10 @@ SPH_HD inline void storeShiftingGradient(int i, const ShiftingGradient& s, const
     if (out.gradU)
     {
         out.gradU[i] = s.gradU;
+    }
+    if (out.xsph)
+    {
+        out.xsph[i] = s.xsph;
     }
 }
 

@@ -3,6 +3,7 @@
 #include "OpenBoundaryState.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
+#include "XsphAdvection.H"
 #include "TaitEquationOfState.H"
 #include "TimeSchemeUpdates.H"
 #include "VariableSmoothingLength.H"
@@ -254,14 +255,20 @@ void SPHSystem::shiftingGradient()
     const bool correct = settings_.shiftingCoeffs.correctVelocity;
     interfaceNormal_.resize(tangential ? f_.size() : 0);
     gradU_.resize(correct ? f_.size() : 0);
+    xsph_.resize(settings_.xsph ? f_.size() : 0);
     evaluator_->shiftingGradient(cells_, f_.position, geometryInputs(f_), hMax_,
                                  {gradC_.data(), divR_.data(), tangential ? interfaceNormal_.data() : nullptr,
-                                  correct ? gradU_.data() : nullptr});
+                                  correct ? gradU_.data() : nullptr, settings_.xsph ? xsph_.data() : nullptr});
 }
 
 Vector SPHSystem::shiftVelocityChange(std::size_t s, const Vector& dr) const
 {
     return gradU_.empty() ? Vector() : shiftedVelocityChange(dr, gradU_[s]);
+}
+
+Vector SPHSystem::xsphShift(std::size_t s, double dt) const
+{
+    return xsph_.empty() ? Vector() : xsphDisplacement(settings_.xsphEpsilon, dt, xsph_[s]);
 }
 
 Vector SPHSystem::shift(std::size_t s, double dt) const
@@ -310,7 +317,7 @@ StepReport SPHSystem::step(long index, double t, const TimeStepLimits& limits,
     {
         updateSmoothingLength();
     }
-    if (settings_.shifting)
+    if (settings_.shifting || settings_.xsph)
     {
         shiftingGradient();
     }
@@ -357,7 +364,7 @@ StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::functi
         const Vector dr = shift(s, dt);
         const ParticleUpdate r = symplecticCorrector(f_.kind[s], dynamicWalls, dt, phases[f_.phase[s]].rho0,
                                                      f_.position[s], f_.U[s], f_.rho[s], rhoHalf_[s], ace_[s], arho_[s],
-                                                     dr, settings_.periodic);
+                                                     dr + xsphShift(s, dt), settings_.periodic);
         xNew_[s] = r.x;
         uNew_[s] = r.u + shiftVelocityChange(s, dr);
         rhoNew_[s] = r.rho;
@@ -387,7 +394,7 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
         const Vector dr = shift(s, dt);
         const ParticleUpdate r = verletUpdate(f_.kind[s], dynamicWalls, euler, dt, phases[f_.phase[s]].rho0,
                                               f_.position[s], f_.U[s], f_.rho[s], uPrev[s], rhoPrev[s], ace_[s],
-                                              arho_[s], dr, settings_.periodic);
+                                              arho_[s], dr + xsphShift(s, dt), settings_.periodic);
         xNew_[s] = r.x;
         uNew_[s] = r.u + shiftVelocityChange(s, dr);
         rhoNew_[s] = r.rho;

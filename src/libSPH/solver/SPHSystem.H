@@ -64,6 +64,8 @@ private:
     Vector shift(std::size_t s, double dt) const;
     // The velocity change that goes with a shift dr (zero without correctVelocity).
     Vector shiftVelocityChange(std::size_t s, const Vector& dr) const;
+    // XSPH's part of particle s's displacement over a step dt (zero without it).
+    Vector xsphShift(std::size_t s, double dt) const;
     void check(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho) const;
     StepReport symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     StepReport verlet(long index, const TimeStepLimits& limits, const std::function<double(double)>& adjust);
@@ -90,7 +92,7 @@ private:
     std::vector<double> arho_, sigma_;
     // multiphase model scratch
     std::vector<double> rhoHat_, divR_;
-    std::vector<Vector> gradC_, interfaceNormal_;
+    std::vector<Vector> gradC_, interfaceNormal_, xsph_;
     std::vector<VelocityGradient> gradU_;
     std::vector<Vector> colourGradient_;  // surface tension
     // scratch for the schemes

@@ -66,6 +66,15 @@ static void readDistributionModels(const Dictionary& schemes, SolverSettings& s)
             k.correctVelocity = d->getOrDefault<bool>("correctVelocity", false);
         }
     }
+    if (const Dictionary* d = schemes.findDict("advectionVelocity"))
+    {
+        s.xsph = d->getChoiceOrDefault("type", {"particle", "xsph"}, "particle") == "xsph";
+        if (s.xsph)
+        {
+            s.xsphEpsilon = d->getCheckOrDefault<double>(
+                "epsilon", 0.5, [](const double& v) { return v > 0 && v <= 1; }, "in (0, 1]");
+        }
+    }
     if (const Dictionary* d = schemes.findDict("surfaceTension"))
     {
         s.surfaceTension = d->getChoiceOrDefault("type", {"none", "csf"}, "none") == "csf";
@@ -341,6 +350,15 @@ void SolverSettings::print(std::ostream& os) const
     else
     {
         os << "none";
+    }
+    os << "\n    advectionVelocity ";
+    if (xsph)
+    {
+        os << "xsph (Monaghan 1989), epsilon " << xsphEpsilon;
+    }
+    else
+    {
+        os << "particle";
     }
     os << "\n    smoothingLength   ";
     if (variableSmoothingLength)

@@ -39,6 +39,10 @@ struct SolverSettings
     bool variableSmoothingLength = false;
     SmoothingLengthCoefficients smoothingLengthCoeffs;
 
+    // XSPH advection (XsphAdvection.H): an option the paper does not have.
+    bool xsph = false;
+    double xsphEpsilon = 0.5;
+
     // Surface tension (continuum surface force, SurfaceTension.H): an option
     // the paper does not have.
     bool surfaceTension = false;

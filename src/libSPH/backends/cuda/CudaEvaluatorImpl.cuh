@@ -69,7 +69,8 @@ __global__ void shiftingGradientKernel(int n, NeighbourGrid grid, const PackedPa
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
     {
-        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr),
+        storeShiftingGradient(i, shiftingGradientOf<K>(i, grid, P, hMax, out.normal != nullptr, out.gradU != nullptr,
+                                                         out.xsph != nullptr),
                               out);
     }
 }

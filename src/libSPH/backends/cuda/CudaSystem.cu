@@ -11,6 +11,7 @@
 #include "OpenBoundaryState.H"
 #include "ParticleKind.H"
 #include "ParticleShifting.H"
+#include "XsphAdvection.H"
 #include "TaitEquationOfState.H"
 #include "TimeSchemeUpdates.H"
 #include "VariableSmoothingLength.H"
@@ -141,6 +142,8 @@ struct ShiftInputs
     const double* divR = nullptr;
     const Vector* normal = nullptr;  // null without the tangential option
     const VelocityGradient* gradU = nullptr;  // null without correctVelocity
+    const Vector* xsph = nullptr;  // null without advectionVelocity xsph
+    double xsphEpsilon = 0;
 };
 
 __device__ Vector particleShift(const ShiftInputs& s, int i, bool fluid, double h, const Vector& u, double dt)
@@ -155,6 +158,11 @@ __device__ Vector particleShift(const ShiftInputs& s, int i, bool fluid, double 
 __device__ Vector particleShiftVelocityChange(const ShiftInputs& s, int i, const Vector& dr)
 {
     return s.gradU ? shiftedVelocityChange(dr, s.gradU[i]) : Vector();
+}
+
+__device__ Vector particleXsphShift(const ShiftInputs& s, int i, double dt)
+{
+    return s.xsph ? xsphDisplacement(s.xsphEpsilon, dt, s.xsph[i]) : Vector();
 }
 
 struct State
@@ -206,7 +214,8 @@ __global__ void correctorKernel(int n, bool dynamicWalls, double dt, ConstState 
         const bool fluid = isFluidKind(kind[i]);
         const Vector dr = particleShift(shift, i, fluid, h[i], s.u[i], dt);
         const ParticleUpdate r = symplecticCorrector(kind[i], dynamicWalls, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
-                                                     s.rho[i], rhoHalf[i], ace[i], arho[i], dr, box);
+                                                     s.rho[i], rhoHalf[i], ace[i], arho[i],
+                                                     dr + particleXsphShift(shift, i, dt), box);
         out.x[i] = r.x;
         out.u[i] = r.u + particleShiftVelocityChange(shift, i, dr);
         out.rho[i] = r.rho;
@@ -224,7 +233,8 @@ __global__ void verletKernel(int n, bool dynamicWalls, bool euler, double dt, Co
         const bool fluid = isFluidKind(kind[i]);
         const Vector dr = particleShift(shift, i, fluid, h[i], s.u[i], dt);
         const ParticleUpdate r = verletUpdate(kind[i], dynamicWalls, euler, dt, phases[phase[i]].rho0, s.x[i], s.u[i],
-                                              s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i], dr, box);
+                                              s.rho[i], uPrev[i], rhoPrev[i], ace[i], arho[i],
+                                              dr + particleXsphShift(shift, i, dt), box);
         out.x[i] = r.x;
         out.u[i] = r.u + particleShiftVelocityChange(shift, i, dr);
         out.rho[i] = r.rho;
@@ -567,7 +577,7 @@ private:
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
     DeviceArray<double> pGauge_;  // p - p_b (backgroundPressure)
-    DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_;
+    DeviceArray<Vector> uViscous_, ace_, gradC_, normal_, colourGradient_, xsph_;
     DeviceArray<VelocityGradient> gradU_;
     DeviceArray<Vector> xHalf_, uHalf_, xNew_, uNew_;
     DeviceArray<double> rhoHalf_, rhoNew_;
@@ -1019,9 +1029,10 @@ void CudaSystem::shiftingGradient()
     const bool correct = settings_.shiftingCoeffs.correctVelocity;
     normal_.resize(tangential ? n_ : 0);
     gradU_.resize(correct ? n_ : 0);
+    xsph_.resize(settings_.xsph ? n_ : 0);
     evaluator_->shiftingGradient(grid_, inputs(x_.data(), u_.data(), rho_.data()), hMax_,
                                  {gradC_.data(), divR_.data(), tangential ? normal_.data() : nullptr,
-                                  correct ? gradU_.data() : nullptr});
+                                  correct ? gradU_.data() : nullptr, settings_.xsph ? xsph_.data() : nullptr});
     timer_->mark(PhaseTimer::interactions);
 }
 
@@ -1034,6 +1045,8 @@ ShiftInputs CudaSystem::shiftInputs() const
     s.divR = divR_.data();
     s.normal = normal_.size() == n_ ? normal_.data() : nullptr;
     s.gradU = gradU_.size() == n_ ? gradU_.data() : nullptr;
+    s.xsph = xsph_.size() == n_ ? xsph_.data() : nullptr;
+    s.xsphEpsilon = settings_.xsphEpsilon;
     return s;
 }
 
@@ -1077,7 +1090,7 @@ StepReport CudaSystem::step(long index, double t, const TimeStepLimits& limits,
     {
         updateSmoothingLength();
     }
-    if (settings_.shifting)
+    if (settings_.shifting || settings_.xsph)
     {
         shiftingGradient();
     }
