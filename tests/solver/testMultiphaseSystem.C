@@ -34,6 +34,22 @@ SolverSettings multiphaseSettings(bool shifting, bool variableH, double h0)
     return s;
 }
 
+// The unit periodic box of two phases (1000 and 1800 kg/m^3, c0 10 m/s,
+// alpha 0.1) that the conservation tests step.
+SolverSettings periodicTwoPhaseSettings(bool shifting, bool variableH, double h0)
+{
+    SolverSettings s = multiphaseSettings(shifting, variableH, h0);
+    s.periodic.periodic = {{true, true, false}};
+    s.periodic.min = Vector(0, 0, 0);
+    s.periodic.max = Vector(1, 1, 0);
+    s.phases.n = 2;
+    const double B = 1000 * 100 / 7.0;
+    s.phases.phase[0] = phaseWithB(1000, 7, B, 0.1);
+    s.phases.phase[1] = phaseWithB(1800, 7, B, 0.1);
+    s.phaseNames = {"light", "heavy"};
+    return s;
+}
+
 // W x H tank, 3 wall layers below, at the sides and on top (closed: the
 // instability cases are closed boxes, and a free surface would make h_var
 // grow there, where the kernel is cut); phase 1 (heavy) below H/2, phase 0
@@ -99,17 +115,9 @@ class MultiphaseMomentum : public ::testing::TestWithParam<std::tuple<bool, bool
 TEST_P(MultiphaseMomentum, isConservedInAPeriodicBox)
 {
     const double dp = 0.05;
-    SolverSettings s = multiphaseSettings(std::get<0>(GetParam()), std::get<1>(GetParam()), 1.3 * dp);
+    SolverSettings s = periodicTwoPhaseSettings(std::get<0>(GetParam()), std::get<1>(GetParam()), 1.3 * dp);
     s.timeScheme = std::get<2>(GetParam());
     s.smoothingLengthCoeffs.epsilon = 0.5;  // a clear difference of h between the phases
-    s.periodic.periodic = {{true, true, false}};
-    s.periodic.min = Vector(0, 0, 0);
-    s.periodic.max = Vector(1, 1, 0);
-    s.phases.n = 2;
-    const double B = 1000 * 100 / 7.0;
-    s.phases.phase[0] = phaseWithB(1000, 7, B, 0.1);
-    s.phases.phase[1] = phaseWithB(1800, 7, B, 0.1);
-    s.phaseNames = {"light", "heavy"};
     SPHSystem sys(sph::testing::disorderedTwoPhaseBox(s, 11, 0.5, s.h0), s);
     const auto [before, scale] = sph::testing::momentumAndScale(sys.fields());
     run(sys, 0.05);
@@ -218,15 +226,7 @@ INSTANTIATE_TEST_SUITE_P(Solver, WaterAirTank, ::testing::Values(false, true),
 TEST(XsphAdvection, movesTheCentreOfMassWithTheMomentumAndChangesThePaths)
 {
     const double dp = 0.05;
-    SolverSettings s = multiphaseSettings(false, false, 1.3 * dp);
-    s.periodic.periodic = {{true, true, false}};
-    s.periodic.min = Vector(0, 0, 0);
-    s.periodic.max = Vector(1, 1, 0);
-    s.phases.n = 2;
-    const double B = 1000 * 100 / 7.0;
-    s.phases.phase[0] = phaseWithB(1000, 7, B, 0.1);
-    s.phases.phase[1] = phaseWithB(1800, 7, B, 0.1);
-    s.phaseNames = {"light", "heavy"};
+    const SolverSettings s = periodicTwoPhaseSettings(false, false, 1.3 * dp);
     ParticleFields start = sph::testing::disorderedTwoPhaseBox(s, 11, 0.5, s.h0);
     start.extraVectors["x0"] = start.position;
     start.extraScalars["id"].resize(start.size());
