@@ -505,6 +505,10 @@ def main(argv):
     if opts["--variant"] not in ("laminar", "artificial"):
         print("makeCase.py: unknown variant '%s'; valid: laminar artificial" % opts["--variant"], file=sys.stderr)
         return 1
+    if par.get("advection", "particle") not in ("particle", "xsph"):
+        print("makeCase.py: caseParameters: unknown advection '%s'; valid: particle xsph" % par["advection"],
+              file=sys.stderr)
+        return 1
     c = cases[opts["--case"]]
     vOil, vWater = float(c["vOil"]), float(c["vWater"])
     rows = int(opts["--rows"] or par["rows"])
@@ -557,6 +561,10 @@ oil
                  if laminar else "{ type artificial; alpha 0.01; }   // per phase: phaseProperties")
     diffusion = ("{ type fourtakas; delta %s; }   // caseParameters: deltaLaminar" % g(par["deltaLaminar"])
                  if laminar and par["deltaLaminar"] > 0 else "{ type none; }")
+    advection = par.get("advection", "particle")
+    advectionVelocity = ("{ type xsph; epsilon %s; }   // caseParameters: advection, xsphEpsilon"
+                         % g(par.get("xsphEpsilon", 1)) if advection == "xsph"
+                         else "{ type particle; }   // caseParameters: advection")
     write(os.path.join(out, "system", "sphSchemes"), "system", "sphSchemes",
           """// The paper's multiphase model (section 2.2): eq. 12 momentum, multiphase
 // Tait (phaseProperties), shifting and h_var.
@@ -568,8 +576,10 @@ densityDiffusion %s
 boundary        { type noSlip; }
 shifting        { type fickian; coefficient 2; maxDisplacement 0.1; correctVelocity %s; }   // caseParameters
 smoothingLength { type variable; k 1; epsilon 0.1; }
+advectionVelocity %s
 surfaceTension  %s
-""" % (viscosity, diffusion, par.get("correctVelocity", "no"), "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
+""" % (viscosity, diffusion, par.get("correctVelocity", "no"), advectionVelocity,
+       "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
        else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters"), meta)
 
     # eq. 29 across each inlet: r from the inlet's centre line
