@@ -8,7 +8,7 @@
 // makes carries the mean shear into particle-scale motion faster than the
 // viscous term takes it out, and a laminar water layer at the oil-water
 // pipe's speeds loses its profile in 0.3 s (tutorials/twoPhase/layeredChannel).
-// The pair weight is symmetric, so for equal masses sum_i m_i of the
+// The pair weight m_i m_j 2/(rho_i + rho_j) W_ij is symmetric, so sum_i m_i of the
 // displacement is zero: the mean advection is the mean velocity.
 #include "Vector.H"
 
