@@ -28,6 +28,16 @@ import os
 import re
 import sys
 
+# The interFoam twins' schemes are shared with the layered channel's twin
+# (tutorials/twoPhase/analysis): beside this tutorial family in the source
+# tree, or under $SPH_PROJECT_DIR in a copy.
+for _d in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "twoPhase", "analysis"),
+           os.path.join(os.environ.get("SPH_PROJECT_DIR", ""), "tutorials", "twoPhase", "analysis")):
+    if os.path.isfile(os.path.join(_d, "interFoamSchemes.py")):
+        sys.path.insert(0, _d)
+        break
+import interFoamSchemes  # noqa: E402
+
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
 |  sphFoam: multiphase SPH toolkit                                            |
 \\*---------------------------------------------------------------------------*/
@@ -368,19 +378,7 @@ sigma           %s;
     writeOf(out, "constant", "turbulenceProperties", "simulationType  laminar;\n", meta)
     writeOf(out, "constant", "g", "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-par["g"]),
             meta, "uniformDimensionedVectorField")
-    writeOf(out, "system", "fvSchemes", """ddtSchemes      { default Euler; }
-gradSchemes     { default Gauss linear; }
-divSchemes
-{
-    div(rhoPhi,U)   Gauss linearUpwind grad(U);
-    div(phi,alpha)  Gauss vanLeer;
-    div(phirb,alpha) Gauss linear;
-    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes   { default corrected; }
-""", meta)
+    writeOf(out, "system", "fvSchemes", interFoamSchemes.FV_SCHEMES, meta)
     writeOf(out, "system", "fvSolution", """solvers
 {
     "alpha.water.*"

@@ -36,6 +36,7 @@ for d in (os.path.join(here, "..", "analysis"), os.path.join(os.environ.get("SPH
         break
 import exact     # noqa: E402
 import foamdict  # noqa: E402
+import interFoamSchemes  # noqa: E402
 
 WATER_ROWS, ROWS = 11, 31      # the SPH case's rows (system/sphParticlesDict)
 CELLS_PER_ROW = 2
@@ -164,19 +165,7 @@ drive
     injectionRateSuSp { U ((%r 0 0) 0); }
 }
 """ % G)
-    write(out, "system", "fvSchemes", """ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes
-{
-    div(rhoPhi,U)   Gauss linearUpwind grad(U);
-    div(phi,alpha)  Gauss vanLeer;
-    div(phirb,alpha) Gauss linear;
-    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
+    write(out, "system", "fvSchemes", interFoamSchemes.FV_SCHEMES)  # the pipe twin's
     write(out, "system", "fvSolution", """solvers
 {
     "alpha.water.*" { nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1; MULESCorr yes; nLimiterIter 3;
