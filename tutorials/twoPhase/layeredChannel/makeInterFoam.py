@@ -186,7 +186,7 @@ endTime         %r;
 deltaT          1e-5;
 writeControl    adjustableRunTime;
 writeInterval   0.25;
-writeFormat     ascii;          // read back by ../analysis/layeredChannel.py
+writeFormat     ascii;          // read back by ../analysis/layeredChannelTwin.py
 writePrecision  8;
 timeFormat      general;
 timePrecision   6;
