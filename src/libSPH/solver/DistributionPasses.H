@@ -13,21 +13,23 @@
 namespace sph
 {
 
-// The particles of `in` at positions x, packed for the pair loops, in a
-// buffer each pass reuses (no allocation per step).
-inline const PackedParticle* packParticles(const std::vector<Vector>& x, const RateInputs& in)
+// The particles of `in` at positions x, packed for the pair loops (fields
+// other than the position in R), in a buffer each pass reuses (no
+// allocation per step).
+template<class R = double>
+const PackedParticleOf<R>* packParticles(const std::vector<Vector>& x, const RateInputs& in)
 {
     // The calling thread's buffer, named by a reference: inside the parallel
     // loop the name of a thread_local would be each worker's own.
-    static thread_local std::vector<PackedParticle> buffer;
-    std::vector<PackedParticle>& packed = buffer;
+    static thread_local std::vector<PackedParticleOf<R>> buffer;
+    std::vector<PackedParticleOf<R>>& packed = buffer;
     packed.resize(static_cast<std::size_t>(in.n));
     RateInputs at = in;
     at.x = x.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < in.n; ++i)
     {
-        packed[static_cast<std::size_t>(i)] = packParticle(at, i);
+        packed[static_cast<std::size_t>(i)] = packParticle<R>(at, i);
     }
     return packed.data();
 }

@@ -76,15 +76,17 @@ SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const PackedParticle* 
 // uViscous: the velocity the viscous term sees (walls: their model's). The
 // pair terms are evaluated in F::Real (double, or float with
 // precision float): positions and r_ij come in double and are converted
-// after the subtraction, so float loses nothing of a position's accuracy.
+// after the subtraction, so float loses nothing of a position's accuracy;
+// the records hold the other fields in F::Real (ParticleRates.H).
 template<class F>
-SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedParticle* P, const Vector* uViscous,
-                            const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out)
+SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedParticleOf<typename F::Real>* P,
+                            const Vector* uViscous, const PhaseTable& phases, const RateCoefficients& k,
+                            RateOutputs& out)
 {
     using R = typename F::Real;
     using V = VectorT<R>;
     using K = typename F::PairKernel;
-    const PackedParticle self = P[i];
+    const PackedParticleOf<R> self = P[i];
     const bool iWall = isBoundaryKind(self.kind);
     if (iWall && F::boundary == BoundaryChoice::noSlip)
     {
@@ -102,7 +104,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
 
     const double radius = F::Kernel::support * k.hMax;
     grid.forEachNeighbour(i, self.x, PackedPositions{P}, radius, [&](int j, const Vector& rijD, double r2D) {
-        const PackedParticle pj = loadPacked(P, j);
+        const PackedParticleOf<R> pj = loadPacked(P, j);
         const R hij = R(0.5) * (hi + R(pj.h));
         const R r2 = R(r2D);
         const R r = std::sqrt(r2);
@@ -161,7 +163,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
             // A wall takes the viscosity of the fluid it touches.
             const R muj = R(jWall ? phasei.mu : phases[pj.phase].mu);
             const R mubar = interfaceViscosity<F::mean, R>(R(phasei.mu), muj);
-            const V uj = vectorCast<R>(jWall ? uViscous[j] : pj.u);
+            const V uj = jWall ? vectorCast<R>(uViscous[j]) : vectorCast<R>(pj.u);
             accViscous += laminarViscosityTerm<R>(mj, mubar, rhoi, rhoj, hij, rij, r2, gradW, ui - uj);
             if constexpr (F::laplacianCorrection)
             {

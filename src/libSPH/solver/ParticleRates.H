@@ -24,39 +24,56 @@ struct RateInputs
 };
 
 // What the pair loops read of one particle, packed together: the loops
-// read it for every neighbour, and one 96-byte record is a cache line or
-// two where eleven arrays are eleven (each backend packs RateInputs into
-// these before a pass).
-struct alignas(16) PackedParticle
+// read it for every neighbour, and one record is a cache line or two where
+// eleven arrays are eleven (each backend packs RateInputs into these
+// before a pass). The position stays double (r_ij is formed in double, so
+// a float build loses nothing of it); the other fields are R: double, 96
+// bytes, for every pass; float, 64 bytes, for the rates of a float build,
+// whose pair terms convert each field to float anyway (the same values,
+// a third fewer bytes a neighbour gather waits for).
+template<class R>
+struct alignas(16) PackedParticleOf
 {
     Vector x;
-    double h;
-    Vector u;
-    double rho;
-    double p;
-    double c;
-    double m;
+    R h;
+    VectorT<R> u;
+    R rho;
+    R p;
+    R c;
+    R m;
     int phase;
     int kind;
 };
+using PackedParticle = PackedParticleOf<double>;
+static_assert(sizeof(PackedParticleOf<double>) == 96 && sizeof(PackedParticleOf<float>) == 64,
+              "whole 16-byte words, no padding");
 
-SPH_HD inline PackedParticle packParticle(const RateInputs& in, int i)
+template<class R = double>
+SPH_HD inline PackedParticleOf<R> packParticle(const RateInputs& in, int i)
 {
-    return {in.x[i], in.h[i], in.u[i], in.rho[i], in.p ? in.p[i] : 0.0, in.c ? in.c[i] : 0.0, in.m[i], in.phase[i],
+    return {in.x[i],
+            R(in.h[i]),
+            vectorCast<R>(in.u[i]),
+            R(in.rho[i]),
+            R(in.p ? in.p[i] : 0.0),
+            R(in.c ? in.c[i] : 0.0),
+            R(in.m[i]),
+            in.phase[i],
             in.kind[i]};
 }
 
-// Neighbour j's whole record in six 16-byte loads on the GPU (the compiler
+// Neighbour j's whole record in 16-byte loads on the GPU (the compiler
 // left alone issues one 8-byte load per field: the pair loops wait on the
 // L1 for those gathers); a plain copy on the host.
-SPH_HD inline PackedParticle loadPacked(const PackedParticle* P, int j)
+template<class R>
+SPH_HD inline PackedParticleOf<R> loadPacked(const PackedParticleOf<R>* P, int j)
 {
 #ifdef __CUDA_ARCH__
-    static_assert(sizeof(PackedParticle) == 6 * sizeof(double2), "six 16-byte words");
-    PackedParticle r;
+    constexpr int words = sizeof(PackedParticleOf<R>) / sizeof(double2);
+    PackedParticleOf<R> r;
     const double2* from = reinterpret_cast<const double2*>(P + j);
     double2* to = reinterpret_cast<double2*>(&r);
-    for (int k = 0; k < 6; ++k)
+    for (int k = 0; k < words; ++k)
     {
         to[k] = __ldg(from + k);
     }
@@ -67,11 +84,14 @@ SPH_HD inline PackedParticle loadPacked(const PackedParticle* P, int j)
 }
 
 // The positions of packed particles, for NeighbourGrid::forEachNeighbour.
+template<class R = double>
 struct PackedPositions
 {
-    const PackedParticle* p;
+    const PackedParticleOf<R>* p;
     SPH_HD const Vector& operator[](int j) const { return p[j].x; }
 };
+template<class R>
+PackedPositions(const PackedParticleOf<R>*) -> PackedPositions<R>;
 
 struct RateOutputs
 {

@@ -67,7 +67,7 @@ public:
     void rates(const CellList& cells, const std::vector<Vector>& x, const RateInputs& in,
                const PhaseTable& phases, const RateCoefficients& k, RateOutputs& out) const override
     {
-        const PackedParticle* P = packParticles(x, in);
+        const auto* P = packParticles<typename F::Real>(x, in);
         const NeighbourGrid grid = cells.view();
 #pragma omp parallel for schedule(static)
         for (int i = 0; i < in.n; ++i)

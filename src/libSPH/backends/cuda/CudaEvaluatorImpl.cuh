@@ -5,6 +5,8 @@
 #include "OpenBoundaryState.H"
 #include "ParticleInteractions.H"
 
+#include <type_traits>
+
 namespace sph
 {
 
@@ -28,7 +30,15 @@ inline constexpr int ratesMinBlocks =
 inline int blocksFor(int n, int block) { return (n + block - 1) / block; }
 
 // Packs the particles for the pair loops (ParticleRates.H).
-__global__ void packKernel(RateInputs in, PackedParticle* packed);
+template<class R>
+__global__ void packKernel(RateInputs in, PackedParticleOf<R>* packed)
+{
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < in.n)
+    {
+        packed[i] = packParticle<R>(in, i);
+    }
+}
 
 template<class F>
 __global__ void wallStateKernel(int n, NeighbourGrid grid, const PackedParticle* P, PhaseTable phases,
@@ -42,7 +52,7 @@ __global__ void wallStateKernel(int n, NeighbourGrid grid, const PackedParticle*
 }
 
 template<class F>
-__global__ void __launch_bounds__(interactionBlock, ratesMinBlocks<F>) ratesKernel(int n, NeighbourGrid grid, const PackedParticle* P, const Vector* uViscous,
+__global__ void __launch_bounds__(interactionBlock, ratesMinBlocks<F>) ratesKernel(int n, NeighbourGrid grid, const PackedParticleOf<typename F::Real>* P, const Vector* uViscous,
                             PhaseTable phases, RateCoefficients k, RateOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -136,7 +146,7 @@ public:
     void rates(const NeighbourGrid& grid, const RateInputs& in, const PhaseTable& phases, const RateCoefficients& k,
                const RateOutputs& out) const override
     {
-        ratesKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack(in), in.uViscous,
+        ratesKernel<F><<<blocksFor(in.n, interactionBlock), interactionBlock>>>(in.n, grid, pack<Real>(in), in.uViscous,
                                                                                phases, k, out);
         cudaCheck(cudaGetLastError(), "interaction kernel");
     }
@@ -177,15 +187,35 @@ public:
     }
 
 private:
-    const PackedParticle* pack(const RateInputs& in) const
+    using Real = typename F::Real;
+
+    // The records with the other fields in R: double for every pass, Real
+    // for the rates (a float build's 64-byte records, ParticleRates.H).
+    template<class R = double>
+    const PackedParticleOf<R>* pack(const RateInputs& in) const
     {
-        packed_.resize(static_cast<std::size_t>(in.n));
-        packKernel<<<blocksFor(in.n, 256), 256>>>(in, packed_.data());
+        DeviceArray<PackedParticleOf<R>>& packed = packedAs<R>();
+        packed.resize(static_cast<std::size_t>(in.n));
+        packKernel<R><<<blocksFor(in.n, 256), 256>>>(in, packed.data());
         cudaCheck(cudaGetLastError(), "packing kernel");
-        return packed_.data();
+        return packed.data();
+    }
+
+    template<class R>
+    DeviceArray<PackedParticleOf<R>>& packedAs() const
+    {
+        if constexpr (std::is_same_v<R, double>)
+        {
+            return packed_;
+        }
+        else
+        {
+            return packedFloat_;
+        }
     }
 
     mutable DeviceArray<PackedParticle> packed_;
+    mutable DeviceArray<PackedParticleOf<float>> packedFloat_;
 };
 
 template<class F>

@@ -4,15 +4,6 @@
 namespace sph
 {
 
-__global__ void packKernel(RateInputs in, PackedParticle* packed)
-{
-    const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < in.n)
-    {
-        packed[i] = packParticle(in, i);
-    }
-}
-
 std::unique_ptr<CudaEvaluator> makeCudaEvaluator(const FeatureKey& key)
 {
     static const std::vector<CudaEvaluatorEntry> list = [] {
