@@ -230,6 +230,21 @@ TEST_F(SolverCaseTest, dryRunNamesTheCompiledLoopAndWritesNothing)
     EXPECT_EQ(snapshot(dir), before);
 }
 
+TEST_F(SolverCaseTest, neighbourListSkinIsPrintedAndChecked)
+{
+    write("system/sphSchemes", schemes() + "neighbourListSkin 0.2;\nneighbourListReuse yes;\n");
+    Result r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(", skin 0.2 of the support, lists reused over steps"), std::string::npos) << r.output;
+    write("system/sphSchemes", schemes() + "neighbourListSkin -0.1;\n");
+    const auto before = snapshot(dir);
+    r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("FOAM FATAL IO ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("keyword: neighbourListSkin"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+}
+
 TEST_F(SolverCaseTest, runsOnTheCpuBackendAndSaysSo)
 {
     const Result r = run("sphFoam", "-device cpu -dry-run");

@@ -282,3 +282,20 @@ TEST_P(DiffusionTank, staysStill)
 INSTANTIATE_TEST_SUITE_P(Solver, DiffusionTank,
                          ::testing::Values(std::make_tuple(DiffusionChoice::fourtakas, 0.005),
                                            std::make_tuple(DiffusionChoice::molteni, 0.005)));
+
+// The search radius is the support with the neighbourListSkin slack; a short
+// period keeps what slack it can (2.5 radii must fit the period).
+TEST(SearchRadius, followsTheSkinAndThePeriod)
+{
+    SolverSettings s;
+    s.dimensions = 2;
+    s.neighbourListSkin = 0.2;
+    EXPECT_DOUBLE_EQ(searchRadiusFor(s, 2.0, 0.01), 1.2 * 2.0 * 0.01);
+    s.neighbourListSkin = 0;
+    EXPECT_DOUBLE_EQ(searchRadiusFor(s, 2.0, 0.01), 2.0 * 0.01);
+    s.neighbourListSkin = 0.2;
+    s.periodic.periodic[0] = true;
+    s.periodic.min = Vector(0, 0, 0);
+    s.periodic.max = Vector(0.055, 1, 0);
+    EXPECT_DOUBLE_EQ(searchRadiusFor(s, 2.0, 0.01), (1 - 1e-12) * 0.055 / 2.5);
+}

@@ -214,8 +214,12 @@ struct ShiftingGradient
 
 // Shifting: grad C (eq. 16), div r, the interface normal and grad u (from
 // every neighbour, walls at their velocity) of fluid particle i with the
-// pair mean h, and XSPH's smoothing sum (over the neighbours that are not
-// walls); zeros for the others.
+// pair mean h, and XSPH's smoothing sum over the fluid neighbours only:
+// walls and open-boundary buffers do not take the XSPH displacement, and a
+// pair with one of them would break the sum's symmetry (the fluid's mean
+// advection would no longer be its mean velocity; at the oil-water pipe's
+// water inlet the buffer's pull emptied the inlet in 0.1 s,
+// doc/sphSchemes.md); zeros for the others.
 template<class K>
 SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax,
                                            bool withNormal, bool withVelocityGradient, bool withXsph = false)
@@ -246,7 +250,7 @@ SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, con
         {
             addVelocityGradientTerm(s.gradU, Vj, pj.u - self.u, gradW);
         }
-        if (withXsph && !isBoundaryKind(pj.kind))
+        if (withXsph && isFluidKind(pj.kind))
         {
             s.xsph += xsphTerm(pj.m, self.rho, pj.rho, K::W(r, hij), pj.u - self.u);
         }

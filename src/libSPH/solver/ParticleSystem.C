@@ -153,7 +153,7 @@ const char* verletPreviousDensityName() { return verletPrevRho; }
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax)
 {
     const double h = settings.variableSmoothingLength ? std::max(hMax, settings.h0) : hMax;
-    double radius = searchRadiusSlack * support * h;
+    double radius = (1 + settings.neighbourListSkin) * support * h;
     // A period of fewer than 2.5 slack radii keeps what slack it can: the
     // walk needs five half-radius cells per period, the support is what
     // must fit.

@@ -83,13 +83,13 @@ struct SystemBounds
 SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings);
 
 // The neighbour search radius: the support at the largest h (h_var: also
-// at h0) with 5 % slack. The slack lets the GPU's neighbour list filled at
-// the start of a step serve its half step too (the particles move by far
-// less than 2.5 % of the support in half a step), and under h_var it
-// spares a second cell build in most steps. Both backends use the same
-// radius, so that they sort the particles alike (doc/cuda.md). A period
-// shorter than 2.5 slack radii takes the slack down to 0.4 of it.
-constexpr double searchRadiusSlack = 1.05;
+// at h0) with the slack sphSchemes' neighbourListSkin (default 5 %). The
+// slack lets the GPU's neighbour list filled at the start of a step serve
+// its half step too (the particles move by far less than 2.5 % of the
+// support in half a step), and under h_var it spares a second cell build
+// in most steps. Both backends use the same radius, so that they sort the
+// particles alike (doc/cuda.md). A period shorter than 2.5 slack radii
+// takes the slack down to 0.4 of it.
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax);
 
 // The step from the particles' smallest force and acoustic limits and the

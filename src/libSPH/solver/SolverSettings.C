@@ -175,6 +175,10 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
     s.features.momentum = choose<MomentumChoice>(schemes, "momentum", {"standard", "multiphase"}, "standard");
     s.features.precision = choose<PrecisionChoice>(schemes, "precision", {"double", "float"}, "double");
     s.neighbourList = schemes.getOrDefault<bool>("neighbourList", true);
+    s.neighbourListSkin = schemes.getCheckOrDefault<double>(
+        "neighbourListSkin", 0.05, [](const double& v) { return v >= 0 && v <= 1; },
+        "between 0 and 1 (a fraction of the kernel's support)");
+    s.neighbourListReuse = schemes.getOrDefault<bool>("neighbourListReuse", false);
 
     const Dictionary& visc = schemes.subDict("viscosity");
     const std::string vtype = visc.getChoice("type", {"artificial", "laminar"});
@@ -327,7 +331,8 @@ void SolverSettings::print(std::ostream& os) const
        << (features.precision == PrecisionChoice::floatPrecision ? " (pair terms; state and positions in double)" : "")
        << '\n'
        << "    neighbourList     " << (neighbourList ? "yes (the CUDA backend's pair loops walk lists)" : "no")
-       << '\n'
+       << ", skin " << neighbourListSkin << " of the support"
+       << (neighbourList && neighbourListReuse ? ", lists reused over steps" : "") << '\n'
        << "    backgroundPressure ";
     if (backgroundPressure)
     {
@@ -355,6 +360,12 @@ void SolverSettings::print(std::ostream& os) const
     if (xsph)
     {
         os << "xsph (Monaghan 1989), epsilon " << xsphEpsilon;
+        if (!openBoundaries.empty())
+        {
+            // doc/validation.md, oil-water pipe: "XSPH with open boundaries"
+            os << "\n    --> FOAM Warning : xsph with open boundaries failed in the oil-water pipe (the pressure at "
+                  "the water inlet fell until particles leaked through the walls); particle did not";
+        }
     }
     else
     {

@@ -32,6 +32,12 @@ struct SolverSettings
     // The CUDA backend's pair loops walk per-particle neighbour lists filled
     // from the cells at each build (doc/cuda.md); the OpenMP loops walk the cells.
     bool neighbourList = true;
+    // The search radius's slack over the support (a fraction of it; both
+    // backends, so that they sort alike), and whether the CUDA lists serve
+    // later steps while no particle moved by more than half the slack
+    // (doc/cuda.md, "Lists over several steps").
+    double neighbourListSkin = 0.05;
+    bool neighbourListReuse = false;
 
     // The multiphase model's particle-distribution terms (paper 2.2.3-2.2.4)
     bool shifting = false;

@@ -568,11 +568,13 @@ private:
     // neighbour lists (NeighbourGrid.H): capacity entries per particle
     DeviceArray<int> listEntries_;
     DeviceArray<int> listCount_;
-    const Vector* listPositions_ = nullptr;  // the positions the lists were filled at
+    const Vector* listPositions_ = nullptr;  // the positions the lists were filled at (listedX_)
+    DeviceArray<Vector> listedX_;              // a copy of them: later steps move x_ in place
+    bool listFromEarlierStep_ = false;         // this step walks a list an earlier step filled
     int listCapacity_ = 0;
     long listBuilds_ = 0;
     bool listRecount_ = false;  // a list overflowed: count again at the next fill
-    long listFills_ = 0, listReuses_ = 0;  // for the log
+    long listFills_ = 0, listReuses_ = 0, listStepReuses_ = 0;  // for the log
     bool listsOn_ = false;
     // evaluation and scheme scratch
     DeviceArray<double> p_, c_, arho_, sigma_, rhoHat_, divR_;
@@ -805,7 +807,10 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     };
     auto publish = [&] {
         grid_.list = NeighbourList{listEntries_.data(), listCount_.data(), listCapacity_, ni_, cellRadius_};
-        listPositions_ = x;
+        listedX_.resize(n_);
+        cudaCheck(cudaMemcpyAsync(listedX_.data(), x, n_ * sizeof(Vector), cudaMemcpyDeviceToDevice),
+                  "copy of the listed positions");
+        listPositions_ = listedX_.data();
         ++listFills_;
     };
     const std::size_t capacityNow = static_cast<std::size_t>(listCapacity_);
@@ -846,15 +851,16 @@ void CudaSystem::buildNeighbourList(const Vector* x)
     publish();
 }
 
-// Whether the lists filled at the step's start serve positions x (the half
-// step): every pair within the support at x was within the lists' radius
+// Whether the lists filled at the step's start (or, with
+// neighbourListReuse, at an earlier step) serve positions x (the half step,
+// or this step's start): every pair within the support at x was within the lists' radius
 // where they were filled if no particle moved by more than half the
 // slack, and no list overflowed (an overflowing particle walks cells that
 // were built for the old positions). One reduction and one number back
 // to the host, against a second sort and fill.
 bool CudaSystem::listServes(const Vector* x)
 {
-    if (!grid_.list.entries || !listPositions_ || listPositions_ == x)
+    if (!grid_.list.entries || !listPositions_)
     {
         return false;
     }
@@ -867,10 +873,10 @@ bool CudaSystem::listServes(const Vector* x)
         listRecount_ = true;
         return false;
     }
-    const double needed = hostEvaluator_->support() * hMax_ + 2 * std::sqrt(d.displacement2);
-    const bool serves = needed < grid_.list.radius * (1 - 1e-12);
-    listReuses_ += serves;
-    return serves;
+    // h_var: the pilot density's walks reach the support at h0
+    const double h = settings_.variableSmoothingLength ? std::max(hMax_, settings_.h0) : hMax_;
+    const double needed = hostEvaluator_->support() * h + 2 * std::sqrt(d.displacement2);
+    return needed < grid_.list.radius * (1 - 1e-12);
 }
 
 int CudaSystem::largestNeighbourCount() const
@@ -930,7 +936,11 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
 {
     if (!(cellsMatchPositions_ && x == x_.data()))
     {
-        if (!listServes(x))
+        if (listServes(x))
+        {
+            ++listReuses_;
+        }
+        else
         {
             buildCells(x, searchRadius(), false);
         }
@@ -1013,9 +1023,10 @@ void CudaSystem::updateSmoothingLength()
     hMax_ = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
                                      thrust::counting_iterator<int>(ni_), ValueOf{h_.data()}, 0.0, Max());
     timer_->mark(PhaseTimer::interactions);
-    if (hostEvaluator_->support() * hMax_ > cellRadius_)
+    if (listFromEarlierStep_ ? !listServes(x_.data()) : hostEvaluator_->support() * hMax_ > cellRadius_)
     {
-        // h grew past the cells' slack: larger cells for the same positions.
+        // h grew past the cells' slack (or, on an earlier step's list, past
+        // what its slack still covers): larger cells for the same positions.
         buildCells(x_.data(), searchRadius(), false);
         timer_->mark(PhaseTimer::neighbours);
     }
@@ -1078,7 +1089,19 @@ StepReport CudaSystem::step(long index, double t, const TimeStepLimits& limits,
         transferOpenBoundaries();
     }
     hostCurrent_ = false;
-    buildCells(x_.data(), searchRadius(), true);
+    // neighbourListReuse: an earlier step's list serves while no particle
+    // has moved by more than half its slack (listServes); the particles
+    // then keep that step's cell order. Open boundaries reorder and create
+    // particles at each transfer: they fill each step.
+    listFromEarlierStep_ = settings_.neighbourListReuse && open_.empty() && listServes(x_.data());
+    if (listFromEarlierStep_)
+    {
+        ++listStepReuses_;
+    }
+    else
+    {
+        buildCells(x_.data(), searchRadius(), true);
+    }
     cellsMatchPositions_ = true;
     timer_->mark(PhaseTimer::neighbours);
     if (!open_.empty())
@@ -1217,7 +1240,12 @@ std::string CudaSystem::timingReport() const
     if (listFills_ > 0)
     {
         os << "Neighbour lists: filled " << listFills_ << " times in " << steps_ << " steps; the step's list served "
-           << listReuses_ << " half steps\n";
+           << listReuses_ << " half steps";
+        if (settings_.neighbourListReuse)
+        {
+            os << "; " << listStepReuses_ << " steps walked an earlier step's list";
+        }
+        os << "\n";
     }
     return os.str();
 }
