@@ -12,3 +12,8 @@ set_target_properties(sphCompareFields PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 add_test(NAME gpuCompareBackends COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compareBackends)
 set_tests_properties(gpuCompareBackends PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu
                      ENVIRONMENT "SPH_COMPARE_FIELDS=${CMAKE_CURRENT_BINARY_DIR}/sphCompareFields")
+
+# sphCompareFields -matchPositions on the CPU (no GPU needed): runs that
+# differ only in the particles' order agree by position, not by index.
+add_test(NAME compareFieldsByPosition
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compareFieldsByPosition ${CMAKE_CURRENT_BINARY_DIR}/sphCompareFields)
