@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -80,6 +81,11 @@ public:
     }
 
     void write(const std::string& rel, const std::string& text) { std::ofstream(dir / rel) << text; }
+    std::string read(const std::string& rel) const
+    {
+        std::ifstream in(dir / rel);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
     Result run(const std::string& app, const std::string& args = "") const
     {
         return sphTestCommon::run(bin + "/" + app + " -case " + dir.string() + " " + args);
@@ -179,6 +185,19 @@ TEST_F(OpenBoundaryCaseTest, restartEqualsAnUninterruptedRun)
         ASSERT_NEAR(mag(ua[i] - ub[i]), 0.0, 1e-10) << "U of particle " << i;
     }
     fs::remove_all(whole);
+}
+
+TEST_F(OpenBoundaryCaseTest, xsphWithOpenBoundariesIsWarnedAbout)
+{
+    ASSERT_EQ(run("sphParticles").status, 0);
+    const char* warning = "FOAM Warning : xsph with open boundaries";
+    Result r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find(warning), std::string::npos) << r.output;
+    write("system/sphSchemes", read("system/sphSchemes") + "advectionVelocity { type xsph; epsilon 1; }\n");
+    r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(warning), std::string::npos) << r.output;
 }
 
 TEST_F(OpenBoundaryCaseTest, anUnknownZoneTypeListsTheValidOnes)

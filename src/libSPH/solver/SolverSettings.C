@@ -363,8 +363,9 @@ void SolverSettings::print(std::ostream& os) const
         if (!openBoundaries.empty())
         {
             // doc/validation.md, oil-water pipe: "XSPH with open boundaries"
-            os << "\n    --> FOAM Warning : xsph with open boundaries failed in the oil-water pipe (the pressure at "
-                  "the water inlet fell until particles leaked through the walls); particle did not";
+            os << "\n    --> FOAM Warning : xsph with open boundaries: in the oil-water pipe epsilon 1 failed within "
+                  "0.3 s (the acoustic swing between inlets and outlet grew until particles leaked through the "
+                  "walls); epsilon 0.5 and particle ran steadily";
         }
     }
     else
