@@ -217,9 +217,9 @@ struct ShiftingGradient
 // pair mean h, and XSPH's smoothing sum over the fluid neighbours only:
 // walls and open-boundary buffers do not take the XSPH displacement, and a
 // pair with one of them would break the sum's symmetry (the fluid's mean
-// advection would no longer be its mean velocity; at the oil-water pipe's
-// water inlet the buffer's pull emptied the inlet in 0.1 s,
-// doc/sphSchemes.md); zeros for the others.
+// advection would no longer be its mean velocity; with buffers in the sum
+// a 0.3 m copy of the oil-water pipe failed at 0.13 s, without at 0.25 s:
+// doc/validation.md, "XSPH in the pipe"); zeros for the others.
 template<class K>
 SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, const PackedParticle* P, double hMax,
                                            bool withNormal, bool withVelocityGradient, bool withXsph = false)
