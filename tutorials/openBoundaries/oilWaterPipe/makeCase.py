@@ -3,10 +3,20 @@
 
     makeCase.py [--case caseN] [--variant laminar|artificial]
                 [--rows N] [--length L] [--end-time T]
-                [--solver sph|interFoam] [--procs N] [--sigma] [--ramp-factor F] outDir
+                [--solver sph|interFoam] [--procs N] [--sigma] [--ramp-factor F]
+                [--start rest|layered] outDir
 
 --sigma: the oil-water surface tension of caseParameters in the case
 (SPH: surfaceTension csf; interFoam: sigma); without it sigma is 0.
+
+--start: how the pipe is filled at t = 0, at rest in both codes.
+rest (the default): water in the pipe, oil in the branch only; the oil has
+to displace the water along the whole pipe (case 1: some 10 s at its
+speed). layered: oil above the interface height of the developed laminar
+state of the case's inflows (exact.stratified, the state the analysis
+compares with; snapped to the particle rows), water below, each
+hydrostatic: the run starts near its equilibrium and reaches it sooner
+(README.md, doc/validation.md).
 
 --solver interFoam writes the OpenFOAM twin of the same case (OpenFOAM
 v1912 as Debian packages it): the mesh on the SPH lattice (one cell per
@@ -37,6 +47,7 @@ for _d in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", 
         sys.path.insert(0, _d)
         break
 import interFoamSchemes  # noqa: E402
+import exact  # noqa: E402
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
 |  sphFoam: multiphase SPH toolkit                                            |
@@ -302,7 +313,7 @@ def writePolyMesh(out, geo, rows, t, meta):
     return len(keep)
 
 
-def writeInterFoam(out, par, geo, vOil, vWater, rows, endTime, procs, meta, sigma):
+def writeInterFoam(out, par, geo, vOil, vWater, rows, endTime, procs, meta, sigma, waterTop):
     D, L, dp = geo.D, geo.L, geo.dp
     t = dp                                       # one cell thick (2-D)
     nCells = writePolyMesh(out, geo, rows, t, meta)
@@ -364,10 +375,11 @@ boundaryField
 
 regions
 (
-    // the branch, above the pipe's top wall, starts full of oil
+    // %s starts full of oil
     boxToCell { box (-1 %s -1) (%s 1 1); fieldValues ( volScalarFieldValue alpha.water 0 ); }
 );
-""" % (g(D), g(L + 1)), meta)
+""" % ("the branch, above the pipe's top wall," if waterTop >= geo.D else "all above the water's top (--start layered)",
+       g(waterTop), g(geo.L + 1)), meta)
     writeOf(out, "constant", "transportProperties", """phases          (water oil);
 
 water { transportModel Newtonian; nu %s; rho %s; }
@@ -477,7 +489,7 @@ functions
 def main(argv):
     args = list(argv[1:])
     opts = {"--case": "case1", "--variant": "laminar", "--rows": None, "--length": None, "--end-time": "10",
-            "--solver": "sph", "--procs": "1", "--ramp-factor": None}
+            "--solver": "sph", "--procs": "1", "--ramp-factor": None, "--start": "rest"}
     withSigma = "--sigma" in args
     args = [a for a in args if a != "--sigma"]
     for k in list(opts):
@@ -507,25 +519,41 @@ def main(argv):
         print("makeCase.py: caseParameters: unknown advection '%s'; valid: particle xsph" % par["advection"],
               file=sys.stderr)
         return 1
+    if opts["--start"] not in ("rest", "layered"):
+        print("makeCase.py: unknown start '%s'; valid: rest layered" % opts["--start"], file=sys.stderr)
+        return 1
     c = cases[opts["--case"]]
     vOil, vWater = float(c["vOil"]), float(c["vWater"])
     rows = int(opts["--rows"] or par["rows"])
     geo = Geometry(par, rows, float(opts["--length"] or par["L"]))
     D, L, dp = geo.D, geo.L, geo.dp
-    meta = (opts["--case"], opts["--variant"] + (", sigma %s N/m" % g(par["sigma"]) if withSigma else ""))
+    layered = opts["--start"] == "layered"
+    meta = (opts["--case"], opts["--variant"] + (", sigma %s N/m" % g(par["sigma"]) if withSigma else "")
+            + (", layered start" if layered else ""))
     sigma = par["sigma"] if withSigma else 0.0
     rw, ro, grav = par["rhoWater"], par["rhoOil"], par["g"]
     R = D / 2
+    waterTop = D
+    if layered:
+        dev = exact.stratified(rw, par["nuWater"], ro, par["nuOil"], 0.8 * vWater * D, 0.8 * vOil * D, D)
+        waterTop = min(max(round((dev.yi + R) / dp), 1), rows - 1) * dp
+        print("makeCase.py: layered start, water up to y = %s m (developed laminar: %s m)" % (g(waterTop),
+                                                                                              g(dev.yi + R)))
     if opts["--solver"] == "interFoam":
         return writeInterFoam(out, par, geo, vOil, vWater, rows, float(opts["--end-time"]), int(opts["--procs"]), meta,
-                              sigma)
+                              sigma, waterTop)
 
-    # Hydrostatic start, continuous across y = D: water below, oil in the
-    # branch, on the positive level of the outlet pressure.
+    # Hydrostatic start, continuous across the water's top (y = D at rest,
+    # the branch holding the oil): the outlet's level p0 at the pipe's
+    # centre, in whichever phase is there.
     p0 = par["pressureLevel"]
     rampTime = float(opts["--ramp-factor"] or par["rampFactor"]) * L / par["c0"]
-    pWater = "%s + %s*%s*(%s - y)" % (g(p0), g(rw), g(grav), g(D / 2))
-    pOil = "%s + %s*%s*(%s - y)" % (g(p0 - rw * grav * D / 2), g(ro), g(grav), g(D))
+    if waterTop >= R:
+        pWater = "%s + %s*%s*(%s - y)" % (g(p0), g(rw), g(grav), g(R))
+        pOil = "%s + %s*%s*(%s - y)" % (g(p0 - rw * grav * (waterTop - R)), g(ro), g(grav), g(waterTop))
+    else:
+        pOil = "%s + %s*%s*(%s - y)" % (g(p0), g(ro), g(grav), g(R))
+        pWater = "%s + %s*%s*(%s - y)" % (g(p0 + ro * grav * (R - waterTop)), g(rw), g(grav), g(waterTop))
     write(os.path.join(out, "constant", "phaseProperties"), "constant", "phaseProperties",
           """// Table 7: oil 840, water 998 kg/m^3; the laminar variant takes the
 // physical viscosities, the artificial one the paper's alpha per phase.
@@ -651,7 +679,7 @@ fluid
 {
     pipe
     {
-        // the pipe full of water and the branch full of oil, at rest
+        // %s, at rest
         shape
         {
             type    union;
@@ -677,8 +705,10 @@ walls
         phase   water;
     }
 }
-""" % (g(dp), rows, g(par["hByDp"]), vec((L, geo.top + dp)), vec((L, D)), polygon(geo.branch(0)), g(D), g(D), pOil,
-       pWater, geo.wallLayers, vec((-geo.depthAxis, -geo.wallT)), vec((L + geo.depthAxis, D + geo.wallT)), polygon(band),
+""" % (g(dp), rows, g(par["hByDp"]), vec((L, geo.top + dp)),
+       "water below y = %s m, oil above it and in the branch" % g(waterTop) if layered
+       else "the pipe full of water and the branch full of oil",
+       vec((L, D)), polygon(geo.branch(0)), g(waterTop), g(waterTop), pOil, pWater, geo.wallLayers, vec((-geo.depthAxis, -geo.wallT)), vec((L + geo.depthAxis, D + geo.wallT)), polygon(band),
        vec((-geo.depthAxis - 1, 0)), vec((L + geo.depthAxis + 1, D)), polygon(geo.branch(geo.depthDiagonal))), meta)
 
     endTime = float(opts["--end-time"])
