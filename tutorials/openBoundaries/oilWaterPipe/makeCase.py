@@ -735,7 +735,10 @@ functions
 {
     // equilibrium (paper: "when the fluid velocities are constant"): stop once
     // outflow = inflow and the downstream water holdup have settled over 1 s,
-    // not before the end of the ramp plus that second
+    // not before the end of the ramp plus one flow-through time L/Ubar
+    // (Ubar = 0.8 (vOil + vWater), eq. 29's mean over D; at least that 1 s):
+    // a layered start holds its holdup within the tolerance long before it
+    // has settled (doc/validation.md)
     equilibrium
     {
         type        steadyState;
@@ -770,7 +773,7 @@ functions
         }
     }
 }
-""" % (g(endTime), g(max(endTime / 20, 1e-3)), g(rampTime + 1), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), g(rampTime + max(1.0, L / (0.8 * (vOil + vWater)))), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
        g(D / 2))).replace("@SAMPLING@", sampling(endTime)), meta)
     print("makeCase.py: %s (%s, %s variant): D/dp = %d, dp = %s m, L = %s m, endTime %s s"
           % (out, opts["--case"], opts["--variant"], rows, g(dp), g(L), g(endTime)))

@@ -2,7 +2,8 @@
 """Checks the start that makeCase.py writes (--start rest|layered): where
 the water ends, that the hydrostatic pressure is continuous there and holds
 the level at the pipe's centre, that the interFoam twin gets the same
-interface, and that an unknown start is refused. Runs without the solver
+interface, that an unknown start is refused, and that the equilibrium
+monitor waits one flow-through time after the ramp. Runs without the solver
 (CTest: analysis_test_makeCase)."""
 
 import os
@@ -78,6 +79,17 @@ class StartTest(unittest.TestCase):
             with open(os.path.join(twin, "system", "setFieldsDict")) as f:
                 box = re.search(r"boxToCell \{ box \(-1 ([0-9.eE+-]+) -1\)", f.read()).group(1)
             self.assertAlmostEqual(float(box), top, places=9)
+
+    def test_noStopBeforeOneFlowThroughAfterTheRamp(self):
+        # the steadyState monitor's minTime: ramp (rampFactor L/c0) + max(1 s, L/Ubar)
+        for case, (vOil, vWater) in CASES.items():
+            out = os.path.join(self.tmp.name, case)
+            r = makeCase(out, "--case", case, "--start", "layered", "--ramp-factor", "10")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "system", "controlDict")) as f:
+                minTime = float(re.search(r"minTime\s+([0-9.eE+-]+);", f.read()).group(1))
+            ramp = 10 * 2.0 / 20.0
+            self.assertAlmostEqual(minTime, ramp + max(1.0, 2.0 / (0.8 * (vOil + vWater))), places=6, msg=case)
 
     def test_unknownStartIsRefused(self):
         out = os.path.join(self.tmp.name, "bad")
