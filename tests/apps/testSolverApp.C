@@ -207,6 +207,27 @@ TEST_F(SolverCaseTest, backgroundPressureNamesWhatItCannotBeCombinedWith)
     EXPECT_EQ(before.size(), snapshot(dir).size());
 }
 
+TEST_F(SolverCaseTest, backgroundPressureInTwoLayersIsReadAndChecked)
+{
+    std::string dynamic = schemes();
+    dynamic.replace(dynamic.find("type noSlip;"), 12, "type dynamic;");
+    write("constant/g", "FoamFile { object g; }\ndimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
+    // the lower layer's start above the origin
+    write("system/sphSchemes", dynamic + "backgroundPressure { type hydrostatic; referenceDensity 500; origin (0 0 0); "
+                                         "lower { start (0 1e-3 0); referenceDensity 1000; } }\n");
+    const auto before = snapshot(dir);
+    Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("keyword: start"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("must lie below the origin"), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
+    write("system/sphSchemes", dynamic + "backgroundPressure { type hydrostatic; referenceDensity 500; origin (0 1e-3 0); "
+                                         "lower { start (0 0 0); referenceDensity 1000; } }\n");
+    r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("continued with 1000 below (0 0 0)"), std::string::npos) << r.output;
+}
+
 TEST_F(SolverCaseTest, missingSemicolonInControlDict)
 {
     write("system/controlDict", controlDict(0.02, 0.01).replace(controlDict(0.02, 0.01).find("maxCo 0.2;"), 10, "maxCo 0.2\n"));

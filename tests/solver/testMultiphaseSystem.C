@@ -189,6 +189,35 @@ TEST(BackgroundPressure, keepsAStratifiedTankStill)
     EXPECT_LT(peak, 0.002) << "peak speed " << peak << " sqrt(g H)";
 }
 
+// The same tank with the background in two layers, 500 above the interface
+// and 1000 below it (backgroundPressure's lower): p_b is the tank's whole
+// hydrostatic field, continuous at the interface, so the pair terms see
+// only the departures from it. Still to the same bound; a p_b and an
+// acceleration that disagreed on the layers (one of them taking rhoRef
+// below the interface) would push the heavy fluid by g/2.
+TEST(BackgroundPressure, inTwoLayersKeepsAStratifiedTankStill)
+{
+    SolverSettings s = stratifiedTankSettings(false, false);
+    s.features.momentum = MomentumChoice::standard;
+    s.backgroundPressure = true;
+    s.background.rhoRef = 500;
+    s.background.origin = Vector(0, tankH, 0);
+    s.background.g = s.g;
+    s.background.layered = true;
+    s.background.rhoLower = 1000;
+    s.background.lowerStart = Vector(0, tankH / 2, 0);
+    const double g = 9.81;
+    // the tank's hydrostatic field, and the accelerations on either side
+    EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.05, 0.15, 0)), 500 * g * 0.05, 1e-9);
+    EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.05, 0.1 + 1e-12, 0)), 500 * g * 0.1, 1e-6);
+    EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.05, 0.1 - 1e-12, 0)), 500 * g * 0.1, 1e-6);
+    EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.05, 0.0, 0)), 500 * g * 0.1 + 1000 * g * 0.1, 1e-9);
+    EXPECT_NEAR(backgroundPressureAcceleration(s.background, Vector(0, 0.15, 0), 500).y, g, 1e-12);
+    EXPECT_NEAR(backgroundPressureAcceleration(s.background, Vector(0, 0.05, 0), 1000).y, g, 1e-12);
+    const double peak = peakSpeedOverOneSecond(s);
+    EXPECT_LT(peak, 0.002) << "peak speed " << peak << " sqrt(g H)";
+}
+
 class WaterAirTank : public ::testing::TestWithParam<bool>
 {
 };

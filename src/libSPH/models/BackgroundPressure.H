@@ -12,6 +12,12 @@
 // besides g. Exact in the continuum; it changes only the zeroth-order
 // (arrangement) part of the SPH pressure force, which then scales with the
 // departure from the background instead of the whole pressure.
+//
+// Optionally in two layers: below the point lowerStart (further along g)
+// the background continues with rhoLower, so that two fluids at rest, one
+// over the other, can have their whole hydrostatic field split off (one
+// rhoRef leaves rho_upper - rhoRef or rhoRef - rho_lower times g times the
+// depth, and its sign: under tension the particles clump).
 #include "Vector.H"
 
 namespace sph
@@ -23,18 +29,39 @@ struct BackgroundPressure
     double rhoRef = 0;   // density of the hydrostatic part [kg/m^3]
     Vector origin;
     Vector g;            // gravity (constant/g)
+    bool layered = false;    // a second, lower layer
+    double rhoLower = 0;     // its density [kg/m^3]
+    Vector lowerStart;       // a point on its top
 };
 
-// p_b at x.
-SPH_HD inline double backgroundPressureAt(const BackgroundPressure& b, const Vector& x)
+// g . (x - origin): how far below the origin x lies, times |g|.
+SPH_HD inline double backgroundDepth(const BackgroundPressure& b, const Vector& x)
 {
-    return b.level + b.rhoRef * dot(b.g, x - b.origin);
+    return dot(b.g, x - b.origin);
 }
 
-// -grad p_b / rho_i: what the split-off background adds to a fluid particle's acceleration.
-SPH_HD inline Vector backgroundPressureAcceleration(const BackgroundPressure& b, double rhoi)
+// Whether x lies in the lower layer.
+SPH_HD inline bool inLowerBackgroundLayer(const BackgroundPressure& b, const Vector& x)
 {
-    return (-b.rhoRef / rhoi) * b.g;
+    return b.layered && backgroundDepth(b, x) > backgroundDepth(b, b.lowerStart);
+}
+
+// p_b at x: level + rhoRef g.(x - origin), and below lowerStart continued with rhoLower.
+SPH_HD inline double backgroundPressureAt(const BackgroundPressure& b, const Vector& x)
+{
+    const double d = backgroundDepth(b, x);
+    if (inLowerBackgroundLayer(b, x))
+    {
+        const double top = backgroundDepth(b, b.lowerStart);
+        return b.level + b.rhoRef * top + b.rhoLower * (d - top);
+    }
+    return b.level + b.rhoRef * d;
+}
+
+// -grad p_b / rho_i at x: what the split-off background adds to a fluid particle's acceleration.
+SPH_HD inline Vector backgroundPressureAcceleration(const BackgroundPressure& b, const Vector& x, double rhoi)
+{
+    return (-(inLowerBackgroundLayer(b, x) ? b.rhoLower : b.rhoRef) / rhoi) * b.g;
 }
 
 } // namespace sph

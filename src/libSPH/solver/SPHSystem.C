@@ -127,7 +127,7 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
             ace_[s] += body;
             if (settings_.backgroundPressure)
             {
-                ace_[s] += backgroundPressureAcceleration(settings_.background, rho[s]);
+                ace_[s] += backgroundPressureAcceleration(settings_.background, x[s], rho[s]);
             }
         }
     }

@@ -155,13 +155,19 @@ static void checkBackgroundPressure(const Dictionary& d, SolverSettings& s)
     const char* axes = "xyz";
     for (int a = 0; a < 3; ++a)
     {
-        if (s.periodic.periodic[static_cast<std::size_t>(a)] && s.background.rhoRef > 0 && std::abs(s.g[a]) > 0)
+        if (s.periodic.periodic[static_cast<std::size_t>(a)] && (s.background.rhoRef > 0 || s.background.rhoLower > 0)
+            && std::abs(s.g[a]) > 0)
         {
             d.fatal("referenceDensity", std::string("backgroundPressure: g has a component along the periodic direction ")
                                             + axes[a] + ", where a hydrostatic background would jump at the period");
         }
     }
     s.background.g = s.g;
+    if (s.background.layered && !(dot(s.g, s.background.lowerStart - s.background.origin) > 0))
+    {
+        d.subDict("lower").fatal("start", "backgroundPressure: the lower layer's start must lie below the origin "
+                                          "(further along g)");
+    }
 }
 
 SolverSettings SolverSettings::read(const std::string& caseDir, const PhaseProperties& phaseProperties)
@@ -222,6 +228,13 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
             s.background.rhoRef = background->getCheck<double>(
                 "referenceDensity", [](const double& v) { return v >= 0; }, "zero or positive (kg/m^3)");
             s.background.origin = background->getOrDefault<Vector>("origin", Vector());
+            if (const Dictionary* lower = background->findDict("lower"))
+            {
+                s.background.layered = true;
+                s.background.lowerStart = lower->get<Vector>("start");
+                s.background.rhoLower = lower->getCheck<double>(
+                    "referenceDensity", [](const double& v) { return v >= 0; }, "zero or positive (kg/m^3)");
+            }
         }
     }
     readDistributionModels(schemes, s);
@@ -337,7 +350,13 @@ void SolverSettings::print(std::ostream& os) const
     if (backgroundPressure)
     {
         os << "hydrostatic, p_b = " << background.level << " + " << background.rhoRef << " g.(x - (" << background.origin.x << " "
-           << background.origin.y << " " << background.origin.z << ")) split off the momentum equation's pressure";
+           << background.origin.y << " " << background.origin.z << "))";
+        if (background.layered)
+        {
+            os << ", continued with " << background.rhoLower << " below (" << background.lowerStart.x << " "
+               << background.lowerStart.y << " " << background.lowerStart.z << ")";
+        }
+        os << " split off the momentum equation's pressure";
     }
     else
     {

@@ -115,12 +115,13 @@ __global__ void gaugePressureKernel(int n, const Vector* x, const double* p, Bac
 }
 
 // ... and -grad p_b / rho on the fluid particles.
-__global__ void backgroundAccelerationKernel(int n, const int* kind, const double* rho, BackgroundPressure b, Vector* ace)
+__global__ void backgroundAccelerationKernel(int n, const Vector* x, const int* kind, const double* rho,
+                                             BackgroundPressure b, Vector* ace)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n && isFluidKind(kind[i]))
     {
-        ace[i] += backgroundPressureAcceleration(b, rho[i]);
+        ace[i] += backgroundPressureAcceleration(b, x[i], rho[i]);
     }
 }
 
@@ -979,7 +980,8 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
     cudaCheck(cudaGetLastError(), "body force kernel");
     if (settings_.backgroundPressure)
     {
-        backgroundAccelerationKernel<<<blocks(n_), block>>>(ni_, kind_.data(), rho, settings_.background, ace_.data());
+        backgroundAccelerationKernel<<<blocks(n_), block>>>(ni_, x, kind_.data(), rho, settings_.background,
+                                                             ace_.data());
         cudaCheck(cudaGetLastError(), "background pressure kernel");
     }
     timer_->mark(PhaseTimer::interactions);
