@@ -176,7 +176,7 @@ INSTANTIATE_TEST_SUITE_P(Solver, StratifiedTank,
 // (At the mean density, 750, p - p_b is negative in the light layer, down
 // to -245 Pa, and the tank's spurious motion grew to 1 % of sqrt(g H):
 // particles under tension.)
-TEST(BackgroundPressure, keepsAStratifiedTankStill)
+static SolverSettings backgroundTankSettings()
 {
     SolverSettings s = stratifiedTankSettings(false, false);
     s.features.momentum = MomentumChoice::standard;
@@ -184,6 +184,12 @@ TEST(BackgroundPressure, keepsAStratifiedTankStill)
     s.background.rhoRef = 500;
     s.background.origin = Vector(0, tankH, 0);
     s.background.g = s.g;
+    return s;
+}
+
+TEST(BackgroundPressure, keepsAStratifiedTankStill)
+{
+    const SolverSettings s = backgroundTankSettings();
     EXPECT_NEAR(backgroundPressureAt(s.background, Vector(0.1, 0, 0)), 500 * 9.81 * tankH, 1e-9);
     const double peak = peakSpeedOverOneSecond(s);
     EXPECT_LT(peak, 0.002) << "peak speed " << peak << " sqrt(g H)";
@@ -197,12 +203,7 @@ TEST(BackgroundPressure, keepsAStratifiedTankStill)
 // below the interface) would push the heavy fluid by g/2.
 TEST(BackgroundPressure, inTwoLayersKeepsAStratifiedTankStill)
 {
-    SolverSettings s = stratifiedTankSettings(false, false);
-    s.features.momentum = MomentumChoice::standard;
-    s.backgroundPressure = true;
-    s.background.rhoRef = 500;
-    s.background.origin = Vector(0, tankH, 0);
-    s.background.g = s.g;
+    SolverSettings s = backgroundTankSettings();
     s.background.layered = true;
     s.background.rhoLower = 1000;
     s.background.lowerStart = Vector(0, tankH / 2, 0);
