@@ -707,6 +707,10 @@ void CudaSystem::transferOpenBoundaries()
         ni_ = static_cast<int>(n);
         resizeScratch();
         host_.resize(n);  // sizes only: fields() refreshes the host copy when asked for
+        // The lists name particles by index: after the reorder they serve
+        // no step (neighbourListReuse), the next one fills.
+        grid_.list = NeighbourList();
+        listPositions_ = nullptr;
     }
     if (plan.kindsChange)
     {
@@ -1093,9 +1097,11 @@ StepReport CudaSystem::step(long index, double t, const TimeStepLimits& limits,
     hostCurrent_ = false;
     // neighbourListReuse: an earlier step's list serves while no particle
     // has moved by more than half its slack (listServes); the particles
-    // then keep that step's cell order. Open boundaries reorder and create
-    // particles at each transfer: they fill each step.
-    listFromEarlierStep_ = settings_.neighbourListReuse && open_.empty() && listServes(x_.data());
+    // then keep that step's cell order. An open-boundary transfer that
+    // reorders and creates particles drops the lists (transferOpenBoundaries):
+    // the step after it fills; one that changes kinds only keeps them (a
+    // list holds neighbours of every kind).
+    listFromEarlierStep_ = settings_.neighbourListReuse && listServes(x_.data());
     if (listFromEarlierStep_)
     {
         ++listStepReuses_;
