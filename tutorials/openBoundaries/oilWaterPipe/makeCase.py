@@ -15,8 +15,8 @@ to displace the water along the whole pipe (case 1: some 10 s at its
 speed). layered: oil above the interface height of the developed laminar
 state of the case's inflows (exact.stratified, the state the analysis
 compares with; snapped to the particle rows), water below, each
-hydrostatic: the run starts near its equilibrium and reaches it sooner
-(README.md, doc/validation.md).
+hydrostatic: the same equilibrium as from rest, reached a little sooner
+(a 0.5 m pipe: 4.29 s against 4.72 s; README.md, doc/validation.md).
 
 --solver interFoam writes the OpenFOAM twin of the same case (OpenFOAM
 v1912 as Debian packages it): the mesh on the SPH lattice (one cell per
