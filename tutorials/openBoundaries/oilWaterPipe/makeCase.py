@@ -11,7 +11,7 @@
 
 --start: how the pipe is filled at t = 0, at rest in both codes.
 rest (the default): water in the pipe, oil in the branch only; the oil has
-to displace the water along the whole pipe (case 1: some 10 s at its
+to displace the water along the whole pipe (case 1: some 15 s at its
 speed). layered: oil above the interface height of the developed laminar
 state of the case's inflows (exact.stratified, the state the analysis
 compares with; snapped to the particle rows), water below, each
