@@ -4,14 +4,19 @@
       particle) against time, particles isolated in the other phase left out,
       beside the nonlinear bubble and spike speeds of Goncharov (2002);
     - for the small-amplitude runs (A < 0.05 m), the growth rate n of the
-      sin(2 pi x) mode from its vertical velocity on y = 1
-      (postProcessing/interface/<t>/y1_U.xy, every 40 steps), fitted to
-      b sinh(n t) (a fluid at rest first) while the interface amplitude
-      stays linear (k a < 0.3) and the mode still grows, against linear theory sqrt(A k g) with its
-      viscous correction sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8
-      (2-D). The interface amplitude itself (from the heavy volume in each
-      column) moves only when particles cross a column boundary, which at
-      a = 1 dp takes a third of a second: it is reported, not fitted;
+      run's mode (sin or cos(2 pi x), system/runParameters' 'mode') from its
+      vertical velocity on y = 1 (postProcessing/interface/<t>/y1_U.xy,
+      every 40 steps), fitted to b sinh(n t) (a fluid at rest first) while
+      the interface amplitude stays linear (k a < 0.3) and the mode still
+      grows, against linear theory sqrt(A k g) with its viscous correction
+      sqrt(A k g + nu^2 k^4) - nu k^2, nu = alpha h c/8 (2-D, h from the
+      run's hByDp). Between the tank's side walls only cos(m pi x) are
+      modes: a cos(2 pi x) start grows as one sinh, a sin(2 pi x) start as
+      the sum of its cos(m pi x) parts (m odd), each at its own rate
+      (tankTheory, drawn beside the runs). The interface amplitude itself
+      (from the heavy volume in each column) moves only when particles
+      cross a column boundary, which at a = 1 dp takes a third of a
+      second: it is reported, not fitted;
     - interface quality: voids (points of a dp/2 grid inside the tank farther
       than 1 dp from every particle), the share of particles isolated inside
       the other phase (every neighbour within 2 dp of the other phase), the
@@ -35,8 +40,34 @@ import interfaceQuality  # noqa: E402
 import sphFields  # noqa: E402
 
 L, H, G, Y0 = 1.0, 2.0, 1.0, 1.0      # tank, |g|, mean interface height
-K = 2 * math.pi                        # wavenumber of sin(2 pi x)
+K = 2 * math.pi                        # wavenumber of the perturbation
 LINEAR_MAX = 0.3 / K                   # k a below 0.3: the linear regime
+SHAPES = {"sin": np.sin, "cos": np.cos}
+
+
+def viscousRate(At, k, nu):
+    """Linear growth rate of a mode of wavenumber k, with the viscosity's
+    correction (equal kinematic viscosities)."""
+    return math.sqrt(At * k * G + nu ** 2 * k ** 4) - nu * k ** 2
+
+
+def tankTheory(t, A, At, nu, mode, terms=400):
+    """Linear theory's v_y coefficient of the mode(2 pi x) shape on y = 1
+    for an interface y = Y0 - A mode(2 pi x) at rest at t = 0 between side
+    walls at x = 0 and L = 1. The walls' modes are cos(m pi x): cos(2 pi x)
+    is one (A n sinh(n t)); sin(2 pi x) = sum over odd m of P_m cos(m pi x),
+    P_m = 2 int_0^1 sin(2 pi x) cos(m pi x) dx = (2/pi)(1/(m+2) - 1/(m-2)),
+    so its coefficient is A sum P_m^2 n_m sinh(n_m t) (sum P_m^2 = 1)."""
+    t = np.asarray(t, dtype=float)
+    if mode == "cos":
+        n = viscousRate(At, K, nu)
+        return A * n * np.sinh(n * t)
+    b = np.zeros_like(t)
+    for m in range(1, 2 * terms, 2):
+        P = 2.0 / math.pi * (1.0 / (m + 2) - 1.0 / (m - 2))
+        n = viscousRate(At, m * math.pi, nu)
+        b += A * P * P * n * np.sinh(n * t)
+    return b
 
 
 def interfaceMeasures(x, phase, dp, heavy):
@@ -49,18 +80,18 @@ def interfaceMeasures(x, phase, dp, heavy):
     return m
 
 
-def modeAmplitude(x, phase, vol, dp, heavy):
-    """a of eta(x) = Y0 - a sin(2 pi x), eta from the heavy volume of each column."""
+def modeAmplitude(x, phase, vol, dp, heavy, mode="sin"):
+    """a of eta(x) = Y0 - a mode(2 pi x), eta from the heavy volume of each column."""
     n = int(round(L / dp))
     col = np.clip((x[:, 0] / dp).astype(int), 0, n - 1)
     thick = np.bincount(col, weights=np.where(phase == heavy, vol, 0.0), minlength=n) / dp
     eta = H - thick
     xc = (np.arange(n) + 0.5) * dp
-    return -2.0 / n * np.sum((eta - eta.mean()) * np.sin(K * xc))
+    return -2.0 / n * np.sum((eta - eta.mean()) * SHAPES[mode](K * xc))
 
 
-def vyModeSeries(run):
-    """(t, b): b the sin(2 pi x) coefficient of v_y on y = 1, per sample."""
+def vyModeSeries(run, mode="sin"):
+    """(t, b): b the mode(2 pi x) coefficient of v_y on y = 1, per sample."""
     base = os.path.join(run, "postProcessing", "interface")
     out = []
     for name in (os.listdir(base) if os.path.isdir(base) else []):
@@ -69,7 +100,7 @@ def vyModeSeries(run):
         except ValueError:
             continue
         d = np.loadtxt(os.path.join(base, name, "y1_U.xy"))
-        out.append((t, 2.0 / len(d) * np.sum(d[:, 2] * np.sin(K * d[:, 0]))))
+        out.append((t, 2.0 / len(d) * np.sum(d[:, 2] * SHAPES[mode](K * d[:, 0]))))
     out.sort()
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
 
@@ -84,7 +115,10 @@ def fitGrowth(tv, b, ta, a):
     if len(out):
         tEnd = ta[out[0]]
     if len(b) > 20:
-        smooth = np.convolve(np.abs(b), np.ones(41) / 41, mode="same")  # 0.2 s: the acoustic wiggle out
+        # 0.2 s: the acoustic wiggle out; normalised by the samples present,
+        # so that the ends are not pulled down (a growing record seemed to fall)
+        box = np.ones(41)
+        smooth = np.convolve(np.abs(b), box, mode="same") / np.convolve(np.ones(len(b)), box, mode="same")
         runMax = np.maximum.accumulate(smooth)
         falling = np.flatnonzero((smooth < 0.97 * runMax) & (tv > 0.1))
         if len(falling):
@@ -106,10 +140,27 @@ def fitGrowth(tv, b, ta, a):
 
 
 def runInfo(run):
-    dp = sphFields.entry(os.path.join(run, "system", "runParameters"), "dp")
-    A = sphFields.entry(os.path.join(run, "system", "runParameters"), "A")
+    """dp, A, the model, the perturbation's shape (runs made before 'mode'
+    existed are sin) and h/dp (1.3 where the run's dictionary has none)."""
+    params = os.path.join(run, "system", "runParameters")
+    dp = sphFields.entry(params, "dp")
+    A = sphFields.entry(params, "A")
+    mode = sphFields.word(params, "mode", "sin")
+    if mode not in SHAPES:
+        raise ValueError("%s: mode '%s' is not one of %s" % (params, mode, " ".join(SHAPES)))
+    try:
+        hByDp = sphFields.entry(os.path.join(run, "system", "sphParticlesDict"), "hByDp")
+    except (KeyError, OSError):
+        hByDp = 1.3
     model = os.path.basename(run.rstrip("/")).split("_dp")[0]
-    return dp, A, model
+    return dp, A, model, mode, hByDp
+
+
+def linearViscosity(log, dp, hByDp):
+    """The artificial viscosity's kinematic viscosity, alpha h c/8 (2-D)."""
+    ph = log["phases"]
+    cMean = 0.5 * (ph["light"]["c0"] + ph["heavy"]["c0"])
+    return ph["light"]["alpha"] * hByDp * dp * cMean / 8
 
 
 def main():
@@ -127,7 +178,7 @@ def main():
         return replot(args.case, args.runs, args.plots_from)
     rows, tipRows, series, failures = [], [], {}, []
     for run in args.runs:
-        dp, A, model = runInfo(run)
+        dp, A, model, mode, hByDp = runInfo(run)
         log = sphFields.solverLog(run)
         times = sphFields.timeDirs(run)
         names = sphFields.phaseNames(os.path.join(run, times[0][1], "phase"))
@@ -136,7 +187,7 @@ def main():
         for t, name in times:
             x, phase, vol = sphFields.fluidState(run, name)
             m = interfaceMeasures(x, phase, dp, heavy)
-            a = modeAmplitude(x, phase, vol, dp, heavy)
+            a = modeAmplitude(x, phase, vol, dp, heavy, mode)
             ts.append(t)
             tips.append(m)
             amps.append(a)
@@ -144,7 +195,7 @@ def main():
                             "yBubble": "%.5f" % m["yBubble"], "modeAmplitude": "%.6f" % a,
                             "voids": m["voids"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                             "interfaceLength": "%.4f" % m["interfaceLength"]})
-        series[run] = (dp, A, model, np.array(ts), tips, np.array(amps), vyModeSeries(run))
+        series[run] = (dp, A, model, np.array(ts), tips, np.array(amps), vyModeSeries(run, mode))
         last = tips[-1]
         rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
         At = (rhoH - rhoL) / (rhoH + rhoL)
@@ -168,15 +219,14 @@ def main():
             row["bubbleSpeed"] = "%.4f" % np.polyfit(ts_[win], yb, 1)[0]
             row["spikeSpeed"] = "%.4f" % -np.polyfit(ts_[win], ys, 1)[0]
         if A < 0.05:
-            tv, bv = vyModeSeries(run)
+            tv, bv = series[run][6]
             n, tEnd = fitGrowth(tv, bv, np.array(ts), np.array(amps))
-            ph = log["phases"]
-            cMean = 0.5 * (ph["light"]["c0"] + ph["heavy"]["c0"])
-            nu = ph["light"]["alpha"] * 1.3 * dp * cMean / 8
+            nu = linearViscosity(log, dp, hByDp)
             inviscid = math.sqrt(At * K * G)
-            viscous = math.sqrt(At * K * G + nu ** 2 * K ** 4) - nu * K ** 2
-            row.update({"growthRate": "%.4f" % n, "growthFitUntil": tEnd, "growthInviscid": "%.4f" % inviscid,
-                        "growthViscous": "%.4f" % viscous, "growthError": "%.4f" % (n / viscous - 1)})
+            viscous = viscousRate(At, K, nu)
+            row.update({"mode": mode, "hByDp": hByDp, "growthRate": "%.4f" % n, "growthFitUntil": tEnd,
+                        "growthInviscid": "%.4f" % inviscid, "growthViscous": "%.4f" % viscous,
+                        "growthError": "%.4f" % (n / viscous - 1)})
         rows.append(row)
         if args.check:
             if not log["ended"]:
@@ -195,12 +245,12 @@ def replot(case, runs, tipsCsv):
         rows = list(csv.DictReader(fh))
     series = {}
     for run in runs:
-        dp, A, model = runInfo(run)
+        dp, A, model, mode, _ = runInfo(run)
         mine = [r for r in rows if r["run"] == os.path.basename(run.rstrip("/"))]
         ts = np.array([float(r["t"]) for r in mine])
         tips = [{"yBubble": float(r["yBubble"]), "ySpike": float(r["ySpike"])} for r in mine]
         amps = np.array([float(r["modeAmplitude"]) for r in mine])
-        series[run] = (dp, A, model, ts, tips, amps, vyModeSeries(run))
+        series[run] = (dp, A, model, ts, tips, amps, vyModeSeries(run, mode))
     plot(case, series)
     return 0
 
@@ -231,7 +281,15 @@ def plot(case, series):
         for run, (dp, A, model, ts, tips, amps, (tv, bv)) in lin.items():
             if len(tv) == 0:
                 continue
-            line, = ax.semilogy(tv, np.abs(bv), lw=1, label="%s dp %.3g mm" % (model, dp * 1e3))
+            _, _, _, mode, hByDp = runInfo(run)
+            log = sphFields.solverLog(run)
+            line, = ax.semilogy(tv, np.abs(bv), lw=1,
+                                label="%s dp %.3g mm, h %.3g dp, %s(2 pi x)" % (model, dp * 1e3, hByDp, mode))
+            if log["phases"]:
+                rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
+                tt = np.linspace(0, tv[-1], 200)
+                ax.semilogy(tt, tankTheory(tt, A, (rhoH - rhoL) / (rhoH + rhoL), linearViscosity(log, dp, hByDp), mode),
+                            ":", color=line.get_color(), lw=1, label="linear theory in the tank, %s(2 pi x) start" % mode)
             n, tEnd = fitGrowth(tv, bv, ts, amps)
             if n == n:
                 sel = (tv > 0) & (tv <= tEnd)
@@ -240,7 +298,7 @@ def plot(case, series):
                 ax.semilogy(tt, np.exp(r.mean()) * np.sinh(n * tt), "--", color=line.get_color(), lw=0.8,
                             label="fit to t = %.2f s: n = %.3f 1/s" % (tEnd, n))
         ax.set_xlabel("t [s]")
-        ax.set_ylabel("|v_y| of the sin(2 pi x) mode on y = 1 [m/s]")
+        ax.set_ylabel("|v_y| of the perturbation's mode on y = 1 [m/s]")
         ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth (theory %.3f 1/s inviscid)" % math.sqrt(
             (1800 - 1000) / 2800 * K * G))
         ax.legend(fontsize=7)

@@ -72,6 +72,19 @@ def entry(path, key):
     raise KeyError("%s: no entry '%s'" % (path, key))
 
 
+def word(path, key, default=None):
+    """The word of 'key word;' in a dictionary file, or default when the file
+    has no such entry (None: a KeyError)."""
+    with open(path) as fh:
+        for line in fh:
+            m = re.match(r"\s*%s\s+([A-Za-z_]\w*)\s*;" % re.escape(key), line)
+            if m:
+                return m.group(1)
+    if default is None:
+        raise KeyError("%s: no entry '%s'" % (path, key))
+    return default
+
+
 def solverLog(case):
     """Steps, particles, wall time and phase constants from log.sphFoam."""
     info = {"steps": None, "particles": None, "ended": False, "phases": {}, "wallTime": None}
