@@ -141,17 +141,21 @@ def fitGrowth(tv, b, ta, a):
 
 def runInfo(run):
     """dp, A, the model, the perturbation's shape (runs made before 'mode'
-    existed are sin) and h/dp (1.3 where the run's dictionary has none)."""
+    existed are sin) and h/dp (from runParameters, or the run's
+    sphParticlesDict where older runs had it, else 1.3)."""
     params = os.path.join(run, "system", "runParameters")
     dp = sphFields.entry(params, "dp")
     A = sphFields.entry(params, "A")
     mode = sphFields.word(params, "mode", "sin")
     if mode not in SHAPES:
         raise ValueError("%s: mode '%s' is not one of %s" % (params, mode, " ".join(SHAPES)))
-    try:
-        hByDp = sphFields.entry(os.path.join(run, "system", "sphParticlesDict"), "hByDp")
-    except (KeyError, OSError):
-        hByDp = 1.3
+    hByDp = 1.3
+    for where in (params, os.path.join(run, "system", "sphParticlesDict")):
+        try:
+            hByDp = sphFields.entry(where, "hByDp")
+            break
+        except (KeyError, OSError):
+            pass
     model = os.path.basename(run.rstrip("/")).split("_dp")[0]
     return dp, A, model, mode, hByDp
 

@@ -102,6 +102,14 @@ class RunParameters(unittest.TestCase):
             writeRun(run, "cos", "2.0")
             self.assertEqual(rt.runInfo(run), (0.005, 0.01, "standard", "cos", 2.0))
 
+    def test_kernelWidthOfRunParametersComesFirst(self):
+        with tempfile.TemporaryDirectory() as root:
+            run = os.path.join(root, "standard_dp5mm_linear")
+            writeRun(run, "cos", "1.3")
+            with open(os.path.join(run, "system", "runParameters"), "a") as fh:
+                fh.write("hByDp       2.0;        // h/dp\n")
+            self.assertEqual(rt.runInfo(run)[4], 2.0)
+
     def test_olderRunsAreSinWithTheTutorialsKernel(self):
         with tempfile.TemporaryDirectory() as root:
             run = os.path.join(root, "multiphase_dp5mm")
