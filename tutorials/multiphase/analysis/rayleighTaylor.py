@@ -26,11 +26,12 @@
 Writes validation.csv (one row per run), tips.csv (tips against time) and,
 unless --no-plot, tips.png, growth.png and particles_<res>_t<T>.png.
 
-Usage: rayleighTaylor.py [--no-plot] [--check] caseDir runDir...
+Usage: rayleighTaylor.py [--no-plot] [--check] [--linear-only] caseDir runDir...
 --check exits 1 unless every run ended, the spike fell and the bubble rose."""
 import argparse
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -51,15 +52,16 @@ def viscousRate(At, k, nu):
     return math.sqrt(At * k * G + nu ** 2 * k ** 4) - nu * k ** 2
 
 
-def tankTheory(t, A, At, nu, mode, terms=400):
+def tankTheory(t, A, At, nu, mode, sideWalls=True, terms=400):
     """Linear theory's v_y coefficient of the mode(2 pi x) shape on y = 1
-    for an interface y = Y0 - A mode(2 pi x) at rest at t = 0 between side
-    walls at x = 0 and L = 1. The walls' modes are cos(m pi x): cos(2 pi x)
-    is one (A n sinh(n t)); sin(2 pi x) = sum over odd m of P_m cos(m pi x),
+    for an interface y = Y0 - A mode(2 pi x) at rest at t = 0, in a tank
+    periodic in x (sideWalls False: both shapes are modes, A n sinh(n t)) or
+    between side walls at x = 0 and L = 1. The walls' modes are cos(m pi x):
+    cos(2 pi x) is one; sin(2 pi x) = sum over odd m of P_m cos(m pi x),
     P_m = 2 int_0^1 sin(2 pi x) cos(m pi x) dx = (2/pi)(1/(m+2) - 1/(m-2)),
     so its coefficient is A sum P_m^2 n_m sinh(n_m t) (sum P_m^2 = 1)."""
     t = np.asarray(t, dtype=float)
-    if mode == "cos":
+    if mode == "cos" or not sideWalls:
         n = viscousRate(At, K, nu)
         return A * n * np.sinh(n * t)
     b = np.zeros_like(t)
@@ -160,11 +162,58 @@ def runInfo(run):
     return dp, A, model, mode, hByDp
 
 
+def hasSideWalls(run):
+    """False where the run's constant/domain is periodic in x."""
+    with open(os.path.join(run, "constant", "domain")) as fh:
+        for line in fh:
+            m = re.match(r"\s*periodic\s*\(([^)]*)\)", line)
+            if m:
+                return "x" not in m.group(1).split()
+    return True
+
+
 def linearViscosity(log, dp, hByDp):
     """The artificial viscosity's kinematic viscosity, alpha h c/8 (2-D)."""
     ph = log["phases"]
     cMean = 0.5 * (ph["light"]["c0"] + ph["heavy"]["c0"])
     return ph["light"]["alpha"] * hByDp * dp * cMean / 8
+
+
+def growthColumns(run, log, vy, ta, a):
+    """The linear-growth columns of a run's row: the fitted rate beside
+    theory's (vy: vyModeSeries; ta, a: the interface amplitude's record)."""
+    dp, A, model, mode, hByDp = runInfo(run)
+    tv, bv = vy
+    ph = log["phases"]
+    At = (ph["heavy"]["rho0"] - ph["light"]["rho0"]) / (ph["heavy"]["rho0"] + ph["light"]["rho0"])
+    n, tEnd = fitGrowth(tv, bv, ta, a)
+    viscous = viscousRate(At, K, linearViscosity(log, dp, hByDp))
+    return {"mode": mode, "hByDp": hByDp, "sideWalls": "yes" if hasSideWalls(run) else "no",
+            "growthRate": "%.4f" % n, "growthFitUntil": tEnd, "growthInviscid": "%.4f" % math.sqrt(At * K * G),
+            "growthViscous": "%.4f" % viscous, "growthError": "%.4f" % (n / viscous - 1)}
+
+
+def linearOnly(case, runs, plotting):
+    """The linear runs from their sampled v_y and logs alone (runs brought
+    back from another host without their particle fields): the interface
+    amplitude is A plus the time integral of the mode's v_y (linear
+    kinematics), the rest as main() has it. validation.csv and growth.png."""
+    rows, series = [], {}
+    for run in runs:
+        dp, A, model, mode, _ = runInfo(run)
+        log = sphFields.solverLog(run)
+        tv, bv = vyModeSeries(run, mode)
+        t = np.concatenate([[0.0], tv[tv > 0]])
+        b = np.concatenate([[0.0], bv[tv > 0]])
+        a = A + np.concatenate([[0.0], np.cumsum(0.5 * (b[1:] + b[:-1]) * np.diff(t))])
+        row = {"run": os.path.basename(run.rstrip("/")), "model": model, "dp": dp, "A": A,
+               "particles": log["particles"], "endTime": tv[-1] if len(tv) else "", "ended": log["ended"],
+               "steps": log["steps"], "wallTime": log["wallTime"],
+               "msPerStep": "%.3f" % (1e3 * log["wallTime"] / log["steps"]) if log["steps"] else ""}
+        row.update(growthColumns(run, log, (tv, bv), t, a))
+        rows.append(row)
+        series[run] = (dp, A, model, t, [], a, (tv, bv))
+    return sphFields.finish(case, rows, series, [], plotting)
 
 
 def main():
@@ -174,9 +223,15 @@ def main():
     ap.add_argument("--plots-from", metavar="TIPS_CSV",
                     help="only the plots, with the tip series of this tips.csv (runs brought back from another "
                          "host with packParticles.py: the pictures' time directories only)")
+    ap.add_argument("--linear-only", action="store_true",
+                    help="the linear growth only, from each run's postProcessing/interface and log (no particle "
+                         "fields needed: runs brought back from another host)")
     ap.add_argument("case")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
+
+    if args.linear_only:
+        return linearOnly(args.case, args.runs, None if args.no_plot else plotGrowth)
 
     if args.plots_from:
         return replot(args.case, args.runs, args.plots_from)
@@ -223,14 +278,7 @@ def main():
             row["bubbleSpeed"] = "%.4f" % np.polyfit(ts_[win], yb, 1)[0]
             row["spikeSpeed"] = "%.4f" % -np.polyfit(ts_[win], ys, 1)[0]
         if A < 0.05:
-            tv, bv = series[run][6]
-            n, tEnd = fitGrowth(tv, bv, np.array(ts), np.array(amps))
-            nu = linearViscosity(log, dp, hByDp)
-            inviscid = math.sqrt(At * K * G)
-            viscous = viscousRate(At, K, nu)
-            row.update({"mode": mode, "hByDp": hByDp, "growthRate": "%.4f" % n, "growthFitUntil": tEnd,
-                        "growthInviscid": "%.4f" % inviscid, "growthViscous": "%.4f" % viscous,
-                        "growthError": "%.4f" % (n / viscous - 1)})
+            row.update(growthColumns(run, log, series[run][6], np.array(ts), np.array(amps)))
         rows.append(row)
         if args.check:
             if not log["ended"]:
@@ -279,37 +327,65 @@ def plot(case, series):
     fig.tight_layout()
     sphFields.savePng(fig, os.path.join(case, "tips.png"))
 
-    lin = {r: s for r, s in series.items() if s[1] < 0.05}
-    if lin:
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        for run, (dp, A, model, ts, tips, amps, (tv, bv)) in lin.items():
-            if len(tv) == 0:
-                continue
-            _, _, _, mode, hByDp = runInfo(run)
-            log = sphFields.solverLog(run)
-            line, = ax.semilogy(tv, np.abs(bv), lw=1,
-                                label="%s dp %.3g mm, h %.3g dp, %s(2 pi x)" % (model, dp * 1e3, hByDp, mode))
-            if log["phases"]:
-                rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
-                tt = np.linspace(0, tv[-1], 200)
-                ax.semilogy(tt, tankTheory(tt, A, (rhoH - rhoL) / (rhoH + rhoL), linearViscosity(log, dp, hByDp), mode),
-                            ":", color=line.get_color(), lw=1, label="linear theory in the tank, %s(2 pi x) start" % mode)
-            n, tEnd = fitGrowth(tv, bv, ts, amps)
-            if n == n:
-                sel = (tv > 0) & (tv <= tEnd)
-                r = np.log(np.abs(bv[sel])) - np.log(np.sinh(n * tv[sel]))
-                tt = tv[sel]
-                ax.semilogy(tt, np.exp(r.mean()) * np.sinh(n * tt), "--", color=line.get_color(), lw=0.8,
-                            label="fit to t = %.2f s: n = %.3f 1/s" % (tEnd, n))
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("|v_y| of the perturbation's mode on y = 1 [m/s]")
-        ax.set_title("Rayleigh-Taylor, A = 0.01 m: linear growth (theory %.3f 1/s inviscid)" % math.sqrt(
-            (1800 - 1000) / 2800 * K * G))
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        sphFields.savePng(fig, os.path.join(case, "growth.png"))
+    plotGrowth(case, series)
+    particlePictures(case, series)
 
-    # the particles at the paper's instant (t = 5 s) and midway, standard beside multiphase
+
+def plotGrowth(case, series):
+    """growth.png: the linear runs' mode against time with its fit and
+    theory (left), and its ratio to the theory (right)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    lin = {r: s for r, s in series.items() if s[1] < 0.05}
+    if not lin:
+        return
+    fig, (ax, axr) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for run, (dp, A, model, ts, tips, amps, (tv, bv)) in lin.items():
+        if len(tv) == 0:
+            continue
+        _, _, _, mode, hByDp = runInfo(run)
+        log = sphFields.solverLog(run)
+        walls = hasSideWalls(run)
+        tank = "side walls" if walls else "periodic in x"
+        line, = ax.semilogy(tv, np.abs(bv), lw=1, label="%s dp %.3g mm, h %.3g dp, %s(2 pi x), %s" % (
+            model, dp * 1e3, hByDp, mode, tank))
+        if log["phases"]:
+            rhoL, rhoH = log["phases"]["light"]["rho0"], log["phases"]["heavy"]["rho0"]
+            theory = tankTheory(tv, A, (rhoH - rhoL) / (rhoH + rhoL), linearViscosity(log, dp, hByDp), mode, walls)
+            ax.semilogy(tv, theory, ":", color=line.get_color(), lw=1, label="linear theory, %s(2 pi x), %s" % (mode, tank))
+            ok = (tv > 0.05) & (theory > 0)
+            axr.plot(tv[ok], np.abs(bv[ok]) / theory[ok], color=line.get_color(), lw=1)
+        n, tEnd = fitGrowth(tv, bv, ts, amps)
+        if n == n:
+            sel = (tv > 0) & (tv <= tEnd)
+            r = np.log(np.abs(bv[sel])) - np.log(np.sinh(n * tv[sel]))
+            tt = tv[sel]
+            ax.semilogy(tt, np.exp(r.mean()) * np.sinh(n * tt), "--", color=line.get_color(), lw=0.8,
+                        label="fit to t = %.2f s: n = %.3f 1/s" % (tEnd, n))
+    ax.set_ylim(bottom=5e-4)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("|v_y| of the perturbation's mode on y = 1 [m/s]")
+    ax.set_title("A = 0.01 m: linear growth (theory %.3f 1/s inviscid)" % math.sqrt((1800 - 1000) / 2800 * K * G),
+                 fontsize=10)
+    ax.legend(fontsize=6)
+    axr.axhline(1, color="k", lw=0.6)
+    axr.axhspan(0.9, 1.1, color="0.9")
+    axr.set_xlabel("t [s]")
+    axr.set_ylabel("|v_y| / linear theory of the same tank")
+    axr.set_title("ratio to the theory (grey: within 10 %)", fontsize=10)
+    fig.tight_layout()
+    sphFields.savePng(fig, os.path.join(case, "growth.png"))
+
+
+def particlePictures(case, series):
+    """The particles at the paper's instant (t = 5 s) and midway, standard
+    beside multiphase, per resolution."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     byRes = {}
     for run, s in series.items():
         if s[1] >= 0.05:

@@ -42,6 +42,11 @@ class TankTheory(unittest.TestCase):
         self.assertAlmostEqual(rt.viscousRate(AT, rt.K, 0.0), math.sqrt(AT * rt.K), places=12)
         self.assertLess(n, math.sqrt(AT * rt.K))
 
+    def test_periodicTankMakesSinAModeToo(self):
+        t = np.linspace(0, 2, 21)
+        np.testing.assert_allclose(rt.tankTheory(t, 0.01, AT, 1e-3, "sin", sideWalls=False),
+                                   rt.tankTheory(t, 0.01, AT, 1e-3, "cos"), rtol=1e-12)
+
     def test_sinCoefficientsAreTheProjectionOnTheWallModes(self):
         x = np.linspace(0, 1, 200001)
         for m in (1, 3, 5, 7):
@@ -96,6 +101,16 @@ class ModeAndFit(unittest.TestCase):
 
 
 class RunParameters(unittest.TestCase):
+    def test_sideWallsComeFromTheDomain(self):
+        with tempfile.TemporaryDirectory() as root:
+            os.makedirs(os.path.join(root, "constant"))
+            path = os.path.join(root, "constant", "domain")
+            for text, walls in (("periodic   (x);\n", False), ("periodic   ();\n", True),
+                                ("periodic   (y);\n", True), ("dp 0.01;\n", True)):
+                with open(path, "w") as fh:
+                    fh.write("dimensions 2;\n" + text)
+                self.assertEqual(rt.hasSideWalls(root), walls, text)
+
     def test_modeAndKernelWidthAreRead(self):
         with tempfile.TemporaryDirectory() as root:
             run = os.path.join(root, "standard_dp5mm_linear")
