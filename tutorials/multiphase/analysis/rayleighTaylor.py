@@ -323,7 +323,8 @@ def plot(case, series):
     ax.set_xlabel("t [s]")
     ax.set_ylabel("tip height y [m]")
     ax.set_title("Rayleigh-Taylor: bubble and spike tips")
-    ax.legend(fontsize=7)
+    if ax.lines:  # linear runs alone have no tips drawn
+        ax.legend(fontsize=7)
     fig.tight_layout()
     sphFields.savePng(fig, os.path.join(case, "tips.png"))
 
