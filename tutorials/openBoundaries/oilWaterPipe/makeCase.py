@@ -524,6 +524,12 @@ def main(argv):
         return 1
     c = cases[opts["--case"]]
     vOil, vWater = float(c["vOil"]), float(c["vWater"])
+    # a case's own sound speed where it has one (the slow cases need less)
+    c0 = number(c.get("c0", par["c0"]))
+    if not isinstance(c0, float) or not c0 > 0:
+        print("makeCase.py: caseParameters: %s's c0 must be a positive number, not '%s'" % (opts["--case"], c0),
+              file=sys.stderr)
+        return 1
     rows = int(opts["--rows"] or par["rows"])
     geo = Geometry(par, rows, float(opts["--length"] or par["L"]))
     D, L, dp = geo.D, geo.L, geo.dp
@@ -547,7 +553,7 @@ def main(argv):
     # the branch holding the oil): the outlet's level p0 at the pipe's
     # centre, in whichever phase is there.
     p0 = par["pressureLevel"]
-    rampTime = float(opts["--ramp-factor"] or par["rampFactor"]) * L / par["c0"]
+    rampTime = float(opts["--ramp-factor"] or par["rampFactor"]) * L / c0
     if waterTop >= R:
         pWater = "%s + %s*%s*(%s - y)" % (g(p0), g(rw), g(grav), g(R))
         pOil = "%s + %s*%s*(%s - y)" % (g(p0 - rw * grav * (waterTop - R)), g(ro), g(grav), g(waterTop))
@@ -577,7 +583,7 @@ oil
     gamma       7;
     alpha       %s;
 }
-""" % (g(rw), g(par["nuWater"]), g(par["c0"]), g(par["alphaWater"]), g(ro), g(par["nuOil"]), g(par["c0"]),
+""" % (g(rw), g(par["nuWater"]), g(c0), g(par["alphaWater"]), g(ro), g(par["nuOil"]), g(c0),
        g(par["alphaOil"])), meta)
     write(os.path.join(out, "constant", "g"), "constant", "g",
           "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-grav), meta)

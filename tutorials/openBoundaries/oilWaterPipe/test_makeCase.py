@@ -19,6 +19,7 @@ import exact  # noqa: E402
 
 D, ROWS, LEVEL = 0.02, 31, 2000.0
 CASES = {"case1": (0.085, 0.16), "case2": (0.25, 0.20), "case3": (0.085, 1.0), "case4": (0.65, 0.16)}
+C0 = {"case1": 10.0, "case2": 20.0, "case3": 20.0, "case4": 20.0}     # caseParameters: case1's own c0
 
 
 def makeCase(out, *args):
@@ -88,8 +89,41 @@ class StartTest(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(os.path.join(out, "system", "controlDict")) as f:
                 minTime = float(re.search(r"minTime\s+([0-9.eE+-]+);", f.read()).group(1))
-            ramp = 10 * 2.0 / 20.0
+            ramp = 10 * 2.0 / C0[case]
             self.assertAlmostEqual(minTime, ramp + max(1.0, 2.0 / (0.8 * (vOil + vWater))), places=6, msg=case)
+
+    def test_aCaseMayHaveItsOwnSoundSpeed(self):
+        # a copy of the tutorial's script and parameters, case1 with c0 12
+        here = os.path.join(self.tmp.name, "tutorial")
+        os.makedirs(here)
+        with open(os.path.join(HERE, "caseParameters")) as f:
+            text = f.read()
+        text, n = re.subn(r"(case1\s*\{[^}]*?)\s*(c0\s+[^;]+;\s*)?\}", r"\1 c0 12; }", text, count=1)
+        self.assertEqual(n, 1)
+        for name, body in (("caseParameters", text), ("makeCase.py", open(os.path.join(HERE, "makeCase.py")).read())):
+            with open(os.path.join(here, name), "w") as f:
+                f.write(body)
+        env = dict(os.environ, SPH_PROJECT_DIR=os.path.join(HERE, "..", "..", ".."))
+        for case, c0 in (("case1", 12.0), ("case2", 20.0)):
+            out = os.path.join(self.tmp.name, case)
+            r = subprocess.run([sys.executable, "-B", os.path.join(here, "makeCase.py"), "--case", case,
+                                "--ramp-factor", "10", out], capture_output=True, text=True, env=env)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "constant", "phaseProperties")) as f:
+                self.assertEqual([float(v) for v in re.findall(r"c0\s+\[[^]]*\]\s+([0-9.eE+-]+);", f.read())],
+                                 [c0, c0], case)
+            with open(os.path.join(out, "constant", "openBoundaries")) as f:
+                ramps = {float(v) for v in re.findall(r"rampTime\s+([0-9.eE+-]+);", f.read())}
+            self.assertEqual(len(ramps), 1, case)
+            self.assertAlmostEqual(ramps.pop(), 10 * 2.0 / c0, places=8, msg=case)   # rampFactor L/c0, the case's c0
+        bad = text.replace("c0 12;", "c0 fast;")
+        with open(os.path.join(here, "caseParameters"), "w") as f:
+            f.write(bad)
+        r = subprocess.run([sys.executable, "-B", os.path.join(here, "makeCase.py"), "--case", "case1",
+                            os.path.join(self.tmp.name, "bad")], capture_output=True, text=True, env=env)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("c0 must be a positive number", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "bad")))
 
     def test_unknownStartIsRefused(self):
         out = os.path.join(self.tmp.name, "bad")
