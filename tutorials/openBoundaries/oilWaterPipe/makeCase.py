@@ -554,6 +554,9 @@ def main(argv):
     # centre, in whichever phase is there.
     p0 = par["pressureLevel"]
     rampTime = float(opts["--ramp-factor"] or par["rampFactor"]) * L / c0
+    # the equilibrium monitor's earliest stop: the ramp plus one flow-through
+    # time L/Ubar (Ubar = 0.8 (vOil + vWater)), at least 1 s after the ramp
+    minTime = rampTime + max(1.0, L / (0.8 * (vOil + vWater)))
     if waterTop >= R:
         pWater = "%s + %s*%s*(%s - y)" % (g(p0), g(rw), g(grav), g(R))
         pOil = "%s + %s*%s*(%s - y)" % (g(p0 - rw * grav * (waterTop - R)), g(ro), g(grav), g(waterTop))
@@ -779,10 +782,16 @@ functions
         }
     }
 }
-""" % (g(endTime), g(max(endTime / 20, 1e-3)), g(rampTime + max(1.0, L / (0.8 * (vOil + vWater)))), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
+""" % (g(endTime), g(max(endTime / 20, 1e-3)), g(minTime), vec((L / 2, 0)), vec((L, D)), lines, g(D / 2), g(L),
        g(D / 2))).replace("@SAMPLING@", sampling(endTime)), meta)
     print("makeCase.py: %s (%s, %s variant): D/dp = %d, dp = %s m, L = %s m, endTime %s s"
           % (out, opts["--case"], opts["--variant"], rows, g(dp), g(L), g(endTime)))
+    if endTime < minTime + 1.0:
+        print("makeCase.py: warning: endTime %s s leaves the equilibrium monitor no time to stop the run (its "
+              "earliest stop is %s s, the ramp plus one flow-through time, and it needs a steady second after it): "
+              "the run will end unsettled; give --end-time %s or more" % (g(endTime), "%.2f" % minTime,
+                                                                   g(math.ceil(minTime + 5))),
+              file=sys.stderr)
     return 0
 
 

@@ -92,6 +92,14 @@ class StartTest(unittest.TestCase):
             ramp = 10 * 2.0 / C0[case]
             self.assertAlmostEqual(minTime, ramp + max(1.0, 2.0 / (0.8 * (vOil + vWater))), places=6, msg=case)
 
+    def test_anEndBeforeTheMonitorCanStopIsWarnedOf(self):
+        # the earliest stops at rampFactor 20: case 1 4 + 10.2 s (c0 10), case 2 2 + 5.6 s
+        for case, end, warned in (("case1", "10", True), ("case1", "20", False), ("case2", "10", False)):
+            out = os.path.join(self.tmp.name, case + end)
+            r = makeCase(out, "--case", case, "--end-time", end)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual("leaves the equilibrium monitor no time" in r.stderr, warned, (case, end, r.stderr))
+
     def test_aCaseMayHaveItsOwnSoundSpeed(self):
         # a copy of the tutorial's script and parameters, case1 with c0 12
         here = os.path.join(self.tmp.name, "tutorial")
