@@ -15,6 +15,10 @@
       window, and the linear rate of a broken-line layer of that thickness
       with the run's densities (shearLayerTheory.py): how much of the
       shortfall against the vortex sheet the layer's thickness explains;
+      and the mean over those times of the linear rate of the measured
+      x-averaged u_x(y) and rho(y) themselves (the Rayleigh equation with
+      variable density, shearLayerTheory.profileGrowthRate), what the
+      run's own layer supports;
     - interface quality at the last time (../analysis/interfaceQuality.py)
       and the mixing-layer width (heavy particles' highest minus light
       particles' lowest, isolated ones left out);
@@ -62,32 +66,70 @@ def modeSeries(run):
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
 
 
-def vorticityThickness(run, name, dp):
-    """dU / max |d<u_x>/dy| of the x-averaged u_x of the fluid, binned by dp
-    across |y| < 0.08 m; None where the time has no velocity field."""
+def xAveragedProfile(run, name, dp, yMax):
+    """(y, <u_x>, <rho>) of the fluid averaged along x in bins of dp across
+    |y| < yMax, bins without particles left out; None where the time has no
+    velocity field."""
     d = os.path.join(run, name)
     if not os.path.isfile(os.path.join(d, "U")):
         return None
     x = sphFields.readField(os.path.join(d, "position"))
     u = sphFields.readField(os.path.join(d, "U"))
+    rho = sphFields.readField(os.path.join(d, "rho"))
     fluid = sphFields.readField(os.path.join(d, "kind")) == 0
-    edges = np.arange(-0.08, 0.08 + 1e-12, dp)
+    edges = np.arange(-yMax, yMax + 1e-12, dp)
     idx = np.digitize(x[fluid, 1], edges) - 1
     ok = (idx >= 0) & (idx < len(edges) - 1)
     count = np.bincount(idx[ok], None, len(edges) - 1)
-    mean = np.bincount(idx[ok], u[fluid, 0][ok], len(edges) - 1) / np.maximum(count, 1)
-    return DV / np.abs(np.gradient(mean, 0.5 * (edges[1:] + edges[:-1]))).max()
+    mean = lambda f: np.bincount(idx[ok], f[fluid][ok], len(edges) - 1) / np.maximum(count, 1)
+    filled = count > 0
+    y = 0.5 * (edges[1:] + edges[:-1])
+    return y[filled], mean(u[:, 0])[filled], mean(rho)[filled]
 
 
-def layerThickness(run, dp, window):
-    """The mean vorticity thickness over the written times inside the fit
-    window, and those times."""
-    times = [(t, n) for t, n in sphFields.timeDirs(run) if window[0] <= t <= window[1]]
-    found = [(t, vorticityThickness(run, n, dp)) for t, n in times]
-    found = [(t, d) for t, d in found if d is not None]
-    if not found:
-        return float("nan"), []
-    return float(np.mean([d for _, d in found])), [t for t, _ in found]
+def vorticityThickness(run, name, dp):
+    """dU / max |d<u_x>/dy| of the x-averaged u_x of the fluid, binned by dp
+    across |y| < 0.08 m; None where the time has no velocity field."""
+    profile = xAveragedProfile(run, name, dp, 0.08)
+    if profile is None:
+        return None
+    y, u, _ = profile
+    return DV / np.abs(np.gradient(u, y)).max()
+
+
+def profileRate(run, name, dp):
+    """The linear growth rate of the lambda mode that the run's own
+    x-averaged u_x and rho at this time support (shearLayerTheory.
+    profileGrowthRate; |y| < 0.15 m, where the mode has decayed to 0.4 %,
+    on a grid of dp/2); None where the time has no velocity field."""
+    profile = xAveragedProfile(run, name, dp, 0.15)
+    if profile is None:
+        return None
+    y, u, rho = profile
+    grid = np.linspace(-0.15, 0.15, int(round(0.3 / (dp / 2))) + 1)
+    return shearLayerTheory.profileGrowthRate(grid, np.interp(grid, y, u), np.interp(grid, y, rho), K)
+
+
+def layerSeries(run, dp):
+    """(t, d, rate) at each written time with a velocity field: the
+    vorticity thickness and the growth rate the measured profile supports."""
+    out = []
+    for t, name in sphFields.timeDirs(run):
+        d = vorticityThickness(run, name, dp)
+        if d is not None:
+            out.append((t, d, profileRate(run, name, dp)))
+    return out
+
+
+def windowMeans(layers, window):
+    """The mean thickness and profile rate over the written times inside the
+    fit window (their mean rate times the window is the growth the measured
+    profiles predict), and those times."""
+    inside = [(t, d, r) for t, d, r in layers if window[0] <= t <= window[1]]
+    if not inside:
+        return float("nan"), float("nan"), []
+    return (float(np.mean([d for _, d, _ in inside])), float(np.mean([r for _, _, r in inside])),
+            [t for t, _, _ in inside])
 
 
 def fitGrowth(t, a):
@@ -118,7 +160,7 @@ def main():
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
 
-    rows, growthRows, series, failures = [], [], {}, []
+    rows, growthRows, layerRows, series, failures = [], [], [], {}, []
     for run in args.runs:
         name = os.path.basename(run.rstrip("/"))
         model = name.split("_dp")[0]
@@ -130,10 +172,15 @@ def main():
         tauEq28 = (r1 + r2) * LAMBDA / (math.sqrt(r1 * r2) * DV)
         t, a = modeSeries(run)
         sigma, window = fitGrowth(t, a)
-        series[run] = (dp, model, t, a, sigma, window)
+        layers = layerSeries(run, dp)
+        series[run] = (dp, model, t, a, sigma, window, layers, (r1, r2))
         for ti, ai in zip(t, a):
             growthRows.append({"run": name, "t": "%.5f" % ti, "vyModeAmplitude": "%.6g" % ai})
-        thickness, thicknessTimes = layerThickness(run, dp, window) if sigma == sigma else (float("nan"), [])
+        thickness, sigmaProfile, thicknessTimes = windowMeans(layers, window)
+        for tl, dl, rl in layers:
+            layerRows.append({"run": name, "t": "%.5f" % tl, "vorticityThickness": "%.6g" % dl,
+                              "brokenLineRate": "%.4f" % shearLayerTheory.growthRate(K, DV, dl, r1, r2),
+                              "profileRate": "%.4f" % rl})
         sigmaLayer = shearLayerTheory.growthRate(K, DV, thickness, r1, r2) if thickness == thickness else float("nan")
         times = sphFields.timeDirs(run)
         x, phase, _ = sphFields.fluidState(run, times[-1][1])
@@ -150,6 +197,7 @@ def main():
                "onsetEq28": "%.4f" % tauEq28,
                "layerThickness": "%.5f" % thickness, "thicknessTimes": " ".join("%g" % t for t in thicknessTimes),
                "sigmaLayerTheory": "%.3f" % sigmaLayer, "sigmaLayerError": "%.4f" % (sigma / sigmaLayer - 1),
+               "sigmaProfileTheory": "%.3f" % sigmaProfile, "sigmaProfileError": "%.4f" % (sigma / sigmaProfile - 1),
                "tPeak": "%.4f" % t[int(np.argmax(a))] if len(a) else "",
                "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
                "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
@@ -165,6 +213,8 @@ def main():
                 failures.append("%s: the v_y mode did not grow twofold" % run)
 
     sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
+    sphFields.writeCsv(os.path.join(args.case, "layerRates.csv"),
+                       ["run", "t", "vorticityThickness", "brokenLineRate", "profileRate"], layerRows)
     return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
 
 
@@ -173,19 +223,32 @@ def plot(case, series):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for run, (dp, model, t, a, sigma, window) in series.items():
-        line, = ax.semilogy(t, a, interfaceQuality.lineStyle(model), label="%s dp %.3g mm" % (model, dp * 1e3))
+    fig, (ax, axRate) = plt.subplots(1, 2, figsize=(12, 4.5))
+    sheet = K * DV * math.sqrt(2e6) / 3000
+    for run, (dp, model, t, a, sigma, window, layers, _) in series.items():
+        label = "%s dp %.3g mm" % (model, dp * 1e3)
+        line, = ax.semilogy(t, a, interfaceQuality.lineStyle(model), label=label)
         if sigma == sigma:
             tt = np.linspace(window[0], window[1], 20)
             i0 = int(np.argmin(abs(t - window[0])))
             ax.semilogy(tt, a[i0] * np.exp(sigma * (tt - t[i0])), ":", color=line.get_color(),
                         label="fit %.1f 1/s" % sigma)
-    r = next(iter(series.values()))
+            axRate.plot(window, [sigma, sigma], "-", lw=3, alpha=0.5, color=line.get_color(),
+                        label="%s: fitted over its window" % label)
+        if layers:
+            tl = [x[0] for x in layers]
+            axRate.plot(tl, [x[2] for x in layers], "o-", ms=3, color=line.get_color(),
+                        label="%s: what its x-averaged profile supports" % label)
+    axRate.axhline(sheet, color="k", ls="--", lw=1, label="vortex sheet (eq. 28: 2 pi / rate)")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("v_y mode amplitude on y = 0 [m/s]")
-    ax.set_title("Kelvin-Helmholtz, lambda = 1/6 (vortex-sheet theory: %.1f 1/s)" % (K * DV * math.sqrt(2e6) / 3000))
+    ax.set_title("Kelvin-Helmholtz, lambda = 1/6 (vortex-sheet theory: %.1f 1/s)" % sheet)
     ax.legend(fontsize=7)
+    axRate.set_xlabel("t [s]")
+    axRate.set_ylabel("growth rate [1/s]")
+    axRate.set_ylim(0, 1.1 * sheet)
+    axRate.set_title("linear rate of the run's own layer (Rayleigh equation, variable density)", fontsize=9)
+    axRate.legend(fontsize=6)
     fig.tight_layout()
     sphFields.savePng(fig, os.path.join(case, "growth.png"))
 

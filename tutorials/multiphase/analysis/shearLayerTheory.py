@@ -53,6 +53,45 @@ def growthRate(k, dU, d, rho1, rho2):
     return float(max(0.0, (k * c.imag).max())) if c.size else 0.0
 
 
+def profileGrowthRate(y, U, rho, k):
+    """The largest growth rate [1/s] of wavenumber k for any sampled profile
+    U(y), rho(y) on a uniform grid y between walls at its ends (phi = 0
+    there). The linearised inviscid equations without gravity give, for the
+    streamfunction amplitude phi and the phase speed c,
+        (rho ((U - c) phi' - U' phi))' = k^2 rho (U - c) phi,
+    linear in c: a generalised eigenvalue problem A phi = c B phi, written in
+    flux form (rho, U and U' at the half points), so that a density jump
+    keeps the pressure continuous. What a measured (smooth, density-
+    weighted) SPH profile supports, where the broken line only matches its
+    thickness."""
+    y, U, rho = (np.asarray(a, dtype=float) for a in (y, U, rho))
+    dy = y[1] - y[0]
+    n = len(y) - 2                     # interior points
+    rh = 0.5 * (rho[1:] + rho[:-1])    # half points i + 1/2, i = 0 .. n
+    Uh = 0.5 * (U[1:] + U[:-1])
+    dUh = (U[1:] - U[:-1]) / dy
+    A = np.zeros((n, n))
+    B = np.zeros((n, n))
+    for i in range(n):
+        j = i + 1                      # grid index
+        # flux F_{j+1/2} = rh [Uh (phi_{j+1} - phi_j)/dy - dUh (phi_{j+1} + phi_j)/2]
+        for half, sign in ((j, 1.0), (j - 1, -1.0)):
+            cNext = rh[half] * (Uh[half] / dy - 0.5 * dUh[half]) * sign / dy
+            cThis = rh[half] * (-Uh[half] / dy - 0.5 * dUh[half]) * sign / dy
+            gNext = rh[half] / dy * sign / dy
+            gThis = -rh[half] / dy * sign / dy
+            lo, hi = (half, half + 1)  # the flux's two grid points
+            for g, ca, cb in ((lo, cThis, gThis), (hi, cNext, gNext)):
+                if 1 <= g <= n:
+                    A[i, g - 1] += ca
+                    B[i, g - 1] += cb
+        A[i, i] -= k * k * rho[j] * U[j]
+        B[i, i] -= k * k * rho[j]
+    c = scipy.linalg.eigvals(A, B)
+    c = c[np.isfinite(c)]
+    return float(max(0.0, (k * c.imag).max())) if c.size else 0.0
+
+
 def selfCheck():
     """The two limits above; a list of what failed."""
     k, failures = 2 * math.pi * 6, []
