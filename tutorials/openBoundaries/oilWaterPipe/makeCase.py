@@ -789,8 +789,8 @@ functions
     if endTime < minTime + 1.0:
         print("makeCase.py: warning: endTime %s s leaves the equilibrium monitor no time to stop the run (its "
               "earliest stop is %s s, the ramp plus one flow-through time, and it needs a steady second after it): "
-              "the run will end unsettled; give --end-time %s or more" % (g(endTime), "%.2f" % minTime,
-                                                                   g(math.ceil(minTime + 5))),
+              "the run will end unsettled; give --end-time %s or more (that stop and 5 s for the flow to settle)"
+              % (g(endTime), "%.2f" % minTime, g(math.ceil(minTime + 5))),
               file=sys.stderr)
     return 0
 
