@@ -251,6 +251,16 @@ TEST_F(SolverCaseTest, dryRunNamesTheCompiledLoopAndWritesNothing)
     EXPECT_EQ(snapshot(dir), before);
 }
 
+TEST_F(SolverCaseTest, withoutABoundaryDictionaryTheWallsAreDynamic)
+{
+    std::string noBoundary = schemes();
+    noBoundary.erase(noBoundary.find("boundary {"));
+    write("system/sphSchemes", noBoundary);
+    const Result r = run("sphFoam", "-dry-run");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("densityDiffusion:none boundary:dynamic"), std::string::npos) << r.output;
+}
+
 TEST_F(SolverCaseTest, neighbourListSkinIsPrintedAndChecked)
 {
     write("system/sphSchemes", schemes() + "neighbourListSkin 0.2;\nneighbourListReuse yes;\n");

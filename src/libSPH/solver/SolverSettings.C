@@ -216,8 +216,11 @@ SolverSettings SolverSettings::read(const std::string& caseDir, const PhasePrope
                 dd->getCheck<double>("delta", [](const double& v) { return v >= 0 && v <= 1; }, "between 0 and 1");
         }
     }
-    const Dictionary& bnd = schemes.subDict("boundary");
-    s.features.boundary = choose<BoundaryChoice>(bnd, "type", {"dynamic", "noSlip"}, "dynamic");
+    // No boundary sub-dictionary: dynamic boundary particles, as sphSample assumes too.
+    if (const Dictionary* bnd = schemes.findDict("boundary"))
+    {
+        s.features.boundary = choose<BoundaryChoice>(*bnd, "type", {"dynamic", "noSlip"}, "dynamic");
+    }
     const Dictionary* background = schemes.findDict("backgroundPressure");
     if (background)
     {
