@@ -10,6 +10,10 @@
       |v2 - v1|) = 2 pi / sigma: the measured onset time is 2 pi over the
       measured rate; tPeak, the time of the mode's largest amplitude (the
       rolled-up vortices), is given beside it;
+    - the largest v_y mode of wavelength lambda/4 and shorter on the same
+      line (growth.csv shortModesMax) and the first time it reaches half
+      the lambda mode (tShortModes): the particle-scale instabilities of
+      the sheet, which grow faster than the lambda mode;
     - the layer's measured vorticity thickness d (dU over the largest
       gradient of the x-averaged u_x) at the written times inside the fit
       window, and the linear rate of a broken-line layer of that thickness
@@ -48,11 +52,20 @@ DV = 1.0                     # |v2 - v1|
 LO, HI = (-0.5, -0.25), (0.5, 0.25)
 
 
+SHORT = 4   # modes of wavelength lambda/SHORT and shorter: the particle-scale ones
+
+
 def modeSeries(run):
+    """(t, a, short): the amplitude a of the lambda mode of v_y on y = 0 and
+    the largest amplitude among the modes of wavelength lambda/SHORT and
+    shorter (m >= SHORT L/lambda waves in the box; a vortex sheet's rate
+    grows with k, so these, seeded by the particles' noise, outgrow the
+    lambda mode where the layer is thin and dissipation small)."""
     base = os.path.join(run, "postProcessing", "interface")
     out = []
     if not os.path.isdir(base):
-        return np.array([]), np.array([])
+        return np.array([]), np.array([]), np.array([])
+    mShort = int(round(SHORT * (HI[0] - LO[0]) / LAMBDA))
     for name in os.listdir(base):
         try:
             t = float(name)
@@ -61,9 +74,11 @@ def modeSeries(run):
         d = np.loadtxt(os.path.join(base, name, "y0_U.xy"))
         x, vy = d[:, 0], d[:, 2]
         a = 2.0 / len(x) * abs(np.sum(vy * np.exp(-1j * K * (x + 0.5))))
-        out.append((t, a))
+        # the sample points are uniform over the period: the DFT's m-th term is the wave of wavelength L/m
+        spectrum = 2.0 / len(x) * np.abs(np.fft.rfft(vy))
+        out.append((t, a, float(spectrum[mShort:].max()) if len(spectrum) > mShort else 0.0))
     out.sort()
-    return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+    return tuple(np.array([o[i] for o in out]) for i in range(3))
 
 
 def xAveragedProfile(run, name, dp, yMax):
@@ -170,12 +185,14 @@ def main():
         r1, r2 = ph["light"]["rho0"], ph["heavy"]["rho0"]
         sigmaTheory = K * DV * math.sqrt(r1 * r2) / (r1 + r2)
         tauEq28 = (r1 + r2) * LAMBDA / (math.sqrt(r1 * r2) * DV)
-        t, a = modeSeries(run)
+        t, a, short = modeSeries(run)
+        caughtUp = np.flatnonzero(short >= 0.5 * a)
         sigma, window = fitGrowth(t, a)
         layers = layerSeries(run, dp)
-        series[run] = (dp, model, t, a, sigma, window, layers, (r1, r2))
-        for ti, ai in zip(t, a):
-            growthRows.append({"run": name, "t": "%.5f" % ti, "vyModeAmplitude": "%.6g" % ai})
+        series[run] = (dp, model, t, a, sigma, window, layers, short)
+        for ti, ai, si in zip(t, a, short):
+            growthRows.append({"run": name, "t": "%.5f" % ti, "vyModeAmplitude": "%.6g" % ai,
+                               "shortModesMax": "%.6g" % si})
         thickness, sigmaProfile, thicknessTimes = windowMeans(layers, window)
         for tl, dl, rl in layers:
             layerRows.append({"run": name, "t": "%.5f" % tl, "vorticityThickness": "%.6g" % dl,
@@ -199,6 +216,7 @@ def main():
                "sigmaLayerTheory": "%.3f" % sigmaLayer, "sigmaLayerError": "%.4f" % (sigma / sigmaLayer - 1),
                "sigmaProfileTheory": "%.3f" % sigmaProfile, "sigmaProfileError": "%.4f" % (sigma / sigmaProfile - 1),
                "tPeak": "%.4f" % t[int(np.argmax(a))] if len(a) else "",
+               "tShortModes": "%.4f" % t[caughtUp[0]] if len(caughtUp) else "",
                "onsetError": "%.4f" % (2 * math.pi / sigma / tauEq28 - 1) if sigma > 0 else "",
                "voids": m["voids"], "voidArea": "%.5f" % m["voidArea"], "isolatedShare": "%.5f" % m["isolatedShare"], "gapRatio": "%.4f" % m["gapRatio"],
                "interfaceLength": "%.4f" % m["interfaceLength"], "mixingWidth": "%.4f" % (yHeavyTop - yLightBottom),
@@ -212,7 +230,8 @@ def main():
             if len(a) == 0 or a.max() < 2 * a.min():
                 failures.append("%s: the v_y mode did not grow twofold" % run)
 
-    sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude"], growthRows)
+    sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude", "shortModesMax"],
+                       growthRows)
     sphFields.writeCsv(os.path.join(args.case, "layerRates.csv"),
                        ["run", "t", "vorticityThickness", "brokenLineRate", "profileRate"], layerRows)
     return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
@@ -225,9 +244,11 @@ def plot(case, series):
 
     fig, (ax, axRate) = plt.subplots(1, 2, figsize=(12, 4.5))
     sheet = K * DV * math.sqrt(2e6) / 3000
-    for run, (dp, model, t, a, sigma, window, layers, _) in series.items():
+    for run, (dp, model, t, a, sigma, window, layers, short) in series.items():
         label = "%s dp %.3g mm" % (model, dp * 1e3)
         line, = ax.semilogy(t, a, interfaceQuality.lineStyle(model), label=label)
+        ax.semilogy(t, np.maximum(short, 1e-6), "-", lw=0.6, alpha=0.6, color=line.get_color(),
+                    label="its modes of lambda/%d and shorter (largest)" % SHORT)
         if sigma == sigma:
             tt = np.linspace(window[0], window[1], 20)
             i0 = int(np.argmin(abs(t - window[0])))
@@ -242,6 +263,7 @@ def plot(case, series):
     axRate.axhline(sheet, color="k", ls="--", lw=1, label="vortex sheet (eq. 28: 2 pi / rate)")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("v_y mode amplitude on y = 0 [m/s]")
+    ax.set_ylim(1e-4, None)
     ax.set_title("Kelvin-Helmholtz, lambda = 1/6 (vortex-sheet theory: %.1f 1/s)" % sheet)
     ax.legend(fontsize=7)
     axRate.set_xlabel("t [s]")
