@@ -81,46 +81,44 @@ def modeSeries(run):
     return tuple(np.array([o[i] for o in out]) for i in range(3))
 
 
-def xAveragedProfile(run, name, dp, yMax):
-    """(y, <u_x>, <rho>) of the fluid averaged along x in bins of dp across
-    |y| < yMax, bins without particles left out; None where the time has no
-    velocity field."""
+def fluidProfileFields(run, name):
+    """(y, u_x, rho) of the fluid particles at a written time, read once for
+    both measures below; None where the time has no velocity field."""
     d = os.path.join(run, name)
     if not os.path.isfile(os.path.join(d, "U")):
         return None
-    x = sphFields.readField(os.path.join(d, "position"))
-    u = sphFields.readField(os.path.join(d, "U"))
-    rho = sphFields.readField(os.path.join(d, "rho"))
     fluid = sphFields.readField(os.path.join(d, "kind")) == 0
+    return (sphFields.readField(os.path.join(d, "position"))[fluid, 1],
+            sphFields.readField(os.path.join(d, "U"))[fluid, 0],
+            sphFields.readField(os.path.join(d, "rho"))[fluid])
+
+
+def xAveragedProfile(fields, dp, yMax):
+    """(y, <u_x>, <rho>) averaged along x in bins of dp across |y| < yMax,
+    bins without particles left out."""
+    y, u, rho = fields
     edges = np.arange(-yMax, yMax + 1e-12, dp)
-    idx = np.digitize(x[fluid, 1], edges) - 1
+    idx = np.digitize(y, edges) - 1
     ok = (idx >= 0) & (idx < len(edges) - 1)
     count = np.bincount(idx[ok], None, len(edges) - 1)
-    mean = lambda f: np.bincount(idx[ok], f[fluid][ok], len(edges) - 1) / np.maximum(count, 1)
+    mean = lambda f: np.bincount(idx[ok], f[ok], len(edges) - 1) / np.maximum(count, 1)
     filled = count > 0
-    y = 0.5 * (edges[1:] + edges[:-1])
-    return y[filled], mean(u[:, 0])[filled], mean(rho)[filled]
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    return centres[filled], mean(u)[filled], mean(rho)[filled]
 
 
-def vorticityThickness(run, name, dp):
-    """dU / max |d<u_x>/dy| of the x-averaged u_x of the fluid, binned by dp
-    across |y| < 0.08 m; None where the time has no velocity field."""
-    profile = xAveragedProfile(run, name, dp, 0.08)
-    if profile is None:
-        return None
-    y, u, _ = profile
+def vorticityThickness(fields, dp):
+    """dU / max |d<u_x>/dy| of the x-averaged u_x, binned by dp across
+    |y| < 0.08 m."""
+    y, u, _ = xAveragedProfile(fields, dp, 0.08)
     return DV / np.abs(np.gradient(u, y)).max()
 
 
-def profileRate(run, name, dp):
-    """The linear growth rate of the lambda mode that the run's own
-    x-averaged u_x and rho at this time support (shearLayerTheory.
-    profileGrowthRate; |y| < 0.15 m, where the mode has decayed to 0.4 %,
-    on a grid of dp/2); None where the time has no velocity field."""
-    profile = xAveragedProfile(run, name, dp, 0.15)
-    if profile is None:
-        return None
-    y, u, rho = profile
+def profileRate(fields, dp):
+    """The linear growth rate of the lambda mode that the x-averaged u_x and
+    rho support (shearLayerTheory.profileGrowthRate; |y| < 0.15 m, where the
+    mode has decayed to 0.4 %, on a grid of dp/2)."""
+    y, u, rho = xAveragedProfile(fields, dp, 0.15)
     grid = np.linspace(-0.15, 0.15, int(round(0.3 / (dp / 2))) + 1)
     return shearLayerTheory.profileGrowthRate(grid, np.interp(grid, y, u), np.interp(grid, y, rho), K)
 
@@ -130,9 +128,9 @@ def layerSeries(run, dp):
     vorticity thickness and the growth rate the measured profile supports."""
     out = []
     for t, name in sphFields.timeDirs(run):
-        d = vorticityThickness(run, name, dp)
-        if d is not None:
-            out.append((t, d, profileRate(run, name, dp)))
+        fields = fluidProfileFields(run, name)
+        if fields is not None:
+            out.append((t, vorticityThickness(fields, dp), profileRate(fields, dp)))
     return out
 
 
