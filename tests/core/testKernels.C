@@ -3,6 +3,7 @@
 #include "CubicSplineKernel.H"
 #include "TaitEquationOfState.H"
 #include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 
 #include <gtest/gtest.h>
 
@@ -59,6 +60,36 @@ TEST(Kernels, cubicSplineIsNormalised)
     }
 }
 
+TEST(Kernels, wendlandC4IsNormalised)
+{
+    for (double h : {0.013, 1.0, 2.5})
+    {
+        EXPECT_NEAR((integral<WendlandC4Kernel<2>, 2>(h)), 1.0, 1e-7) << h;
+        EXPECT_NEAR((integral<WendlandC4Kernel<3>, 3>(h)), 1.0, 1e-7) << h;
+    }
+}
+
+// C4 is flatter than C2 at the centre and smooth to the second derivative
+// there and at the support's edge (where W, W' and W'' vanish): the
+// properties that set it apart.
+TEST(Kernels, wendlandC4ValuesAndSmoothness)
+{
+    const double h = 0.5;
+    EXPECT_EQ((WendlandC4Kernel<2>::W(2 * h, h)), 0.0);
+    EXPECT_EQ((WendlandC4Kernel<3>::gradFactor(2.01 * h, h)), 0.0);
+    const double a2 = 9 / (4 * M_PI * h * h);
+    EXPECT_DOUBLE_EQ((WendlandC4Kernel<2>::W(0, h)), a2);
+    // q = 1: (1/2)^6 (35/12 + 3 + 1) = 83/768.
+    EXPECT_DOUBLE_EQ((WendlandC4Kernel<2>::W(h, h)), a2 * 83.0 / 768.0);
+    EXPECT_DOUBLE_EQ((WendlandC4Kernel<3>::alpha(h)), 495 / (256 * M_PI * h * h * h));
+    // dW/dr -> 0 like r at the centre, so F = (dW/dr)/r is finite there:
+    // -14/3 alpha / h^2.
+    EXPECT_NEAR((WendlandC4Kernel<2>::gradFactor(0, h)), -14.0 / 3.0 * a2 / (h * h), 1e-12 * a2 / (h * h));
+    // Near the edge W falls as (2 - q)^6: at q = 1.99 it is 1e-12 of alpha or less.
+    EXPECT_LT((WendlandC4Kernel<2>::W(1.99 * h, h)), 1e-12 * a2);
+    EXPECT_GT((WendlandC2Kernel<2>::W(1.99 * h, h)), 1e-9 * (WendlandC2Kernel<2>::alpha(h)));
+}
+
 TEST(Kernels, compactSupportAndPaperValues)
 {
     const double h = 0.5;
@@ -79,6 +110,8 @@ TEST(Kernels, gradientMatchesFiniteDifference)
     checkGradient<WendlandC2Kernel<3>>(0.7);
     checkGradient<CubicSplineKernel<2>>(0.013);
     checkGradient<CubicSplineKernel<3>>(0.7);
+    checkGradient<WendlandC4Kernel<2>>(0.013);
+    checkGradient<WendlandC4Kernel<3>>(0.7);
 }
 
 TEST(TaitEquationOfState, pressureAndDensityAreInverse)

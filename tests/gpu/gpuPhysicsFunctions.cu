@@ -4,6 +4,7 @@
 #include "CubicSplineKernel.H"
 #include "TaitEquationOfState.H"
 #include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 
 #include <cmath>
 #include <cstdio>
@@ -16,7 +17,7 @@ namespace
 {
 
 constexpr int nValues = 4096;
-constexpr int nQuantities = 6;
+constexpr int nQuantities = 8;
 
 template<class Real>
 __host__ __device__ void evaluate(int i, Real h, const TaitEquationOfState& eos, Real* out)
@@ -29,6 +30,8 @@ __host__ __device__ void evaluate(int i, Real h, const TaitEquationOfState& eos,
     const double rho = eos.rho0 * (0.98 + 0.04 * double(i) / nValues);
     out[4] = Real(eos.pressure(rho));
     out[5] = Real(eos.density(eos.pressure(rho)));
+    out[6] = WendlandC4Kernel<2, Real>::W(r, h);
+    out[7] = WendlandC4Kernel<3, Real>::gradFactor(r, h);
 }
 
 template<class Real>

@@ -4,10 +4,13 @@
 #include "CubicSplineKernel.H"
 #include "LineSampler.H"
 #include "TimeDirectory.H"
+#include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 #include "samplingTestCase.H"
 #include "../common/runCommand.H"
 
 #include <array>
+#include <functional>
 #include <cstdio>
 #include <map>
 #include <sys/wait.h>
@@ -156,6 +159,33 @@ TEST_F(SphSample, WritesEveryTimeWithTheExpectedNumbers)
         EXPECT_EQ(edge[1][1], expected[1].scalars[0][1]);
         EXPECT_EQ(edge[1][0], 2.02);
     }
+}
+
+// The kernel keyword of sphSchemes reaches the sampler: with wendlandC4 the
+// values near the periodic edge are that kernel's sums, not C2's or the
+// cubic spline's.
+TEST_F(SphSample, UsesTheRunsWendlandC4Kernel)
+{
+    write("system/sphSchemes",
+          "FoamFile { version 2.0; format ascii; class dictionary; object sphSchemes; }\n"
+          "kernel wendlandC4;\ntimeScheme symplectic;\nviscosity { type artificial; alpha 0.01; }\n");
+    const RunResult r = sample("-time 0");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Kernel wendlandC4"), std::string::npos) << r.output;
+    const auto edge = readRaw(dir.path() / "postProcessing/sampleDict/0/edge_p.xy", 2);
+    ASSERT_EQ(edge.size(), 2u);
+    PeriodicBox box;
+    box.periodic[0] = true;
+    box.max = Vector(2, 3, 0);
+    const ParticleFields f = fieldsAt(0);  // RunState holds a reference
+    const auto sampleWith = [&](std::function<double(double, double)> W) {
+        const RunState state{f, 0, 0, "0", true, dir.str(), 2, std::move(W), 2.0, box};
+        return LineSampler(Dictionary::parse(goodSampleDict, "sampleDict")).sample(state)[1].scalars[0][0];
+    };
+    const double c4 = sampleWith([](double x, double h) { return WendlandC4Kernel<2>::W(x, h); });
+    const double c2 = sampleWith([](double x, double h) { return WendlandC2Kernel<2>::W(x, h); });
+    EXPECT_EQ(edge[0][1], c4);
+    EXPECT_NE(c4, c2);
 }
 
 TEST_F(SphSample, DictOptionAndTimeSelection)

@@ -6,6 +6,7 @@
 #include "LaminarViscosity.H"
 #include "PressureTerm.H"
 #include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 
 #include <gtest/gtest.h>
 
@@ -25,37 +26,62 @@ std::vector<Vector> lattice2D(int n, double dp)
     return x;
 }
 
-} // namespace
-
-TEST(PhysicsTerms, kernelSumsOnALattice)
+// At the centre of a lattice: sum W V, sum grad W V and the gradient's
+// first moment sum (x_j - x_i) (grad_i W)^T V (ideally 1, 0 and I).
+struct LatticeSums
 {
-    // Interior of a lattice: sum W V = 1, sum grad W V = 0 and
-    // sum (x_j - x_i) (grad_i W)^T V = I, to the discretisation error of a
-    // lattice at h = 1.3 dp (about 1 % and 3 %).
-    const double dp = 0.01, h = 1.3 * dp, V = dp * dp;
-    const int n = 21;
-    const auto x = lattice2D(n, dp);
-    const std::size_t centre = static_cast<std::size_t>(n * (n / 2) + n / 2);
     double sumW = 0;
     Vector sumGrad;
     double m[2][2] = {{0, 0}, {0, 0}};
+};
+
+template<class K>
+LatticeSums latticeSums(double hByDp)
+{
+    const double dp = 0.01, h = hByDp * dp, V = dp * dp;
+    const int n = 21;
+    const auto x = lattice2D(n, dp);
+    const std::size_t centre = static_cast<std::size_t>(n * (n / 2) + n / 2);
+    LatticeSums s;
     for (const Vector& xj : x)
     {
         const Vector rij = x[centre] - xj;
         const double r = mag(rij);
-        sumW += WendlandC2Kernel<2>::W(r, h) * V;
-        const Vector g = WendlandC2Kernel<2>::gradFactor(r, h) * rij;
-        sumGrad += V * g;
+        s.sumW += K::W(r, h) * V;
+        const Vector g = K::gradFactor(r, h) * rij;
+        s.sumGrad += V * g;
         for (int a = 0; a < 2; ++a)
             for (int b = 0; b < 2; ++b)
-                m[a][b] += -rij[a] * g[b] * V;
+                s.m[a][b] += -rij[a] * g[b] * V;
     }
-    EXPECT_NEAR(sumW, 1.0, 0.015);
-    EXPECT_NEAR(sumGrad.x, 0.0, 1e-9);
-    EXPECT_NEAR(sumGrad.y, 0.0, 1e-9);
-    EXPECT_NEAR(m[0][0], 1.0, 0.03);
-    EXPECT_NEAR(m[1][1], 1.0, 0.03);
-    EXPECT_NEAR(m[0][1], 0.0, 1e-12);
+    return s;
+}
+
+} // namespace
+
+TEST(PhysicsTerms, kernelSumsOnALattice)
+{
+    // To the discretisation error of a lattice at h = 1.3 dp (about 1 % and 3 %).
+    const LatticeSums s = latticeSums<WendlandC2Kernel<2>>(1.3);
+    EXPECT_NEAR(s.sumW, 1.0, 0.015);
+    EXPECT_NEAR(s.sumGrad.x, 0.0, 1e-9);
+    EXPECT_NEAR(s.sumGrad.y, 0.0, 1e-9);
+    EXPECT_NEAR(s.m[0][0], 1.0, 0.03);
+    EXPECT_NEAR(s.m[1][1], 1.0, 0.03);
+    EXPECT_NEAR(s.m[0][1], 0.0, 1e-12);
+}
+
+// What the higher-order kernel is for: at the same h it sums closer to 1
+// than C2 (0.85 % against 1.05 %), and at h = 2 dp to 0.04 % (C2: 0.12 %).
+TEST(PhysicsTerms, wendlandC4SumsCloserToOneOnALattice)
+{
+    const LatticeSums c2 = latticeSums<WendlandC2Kernel<2>>(1.3), c4 = latticeSums<WendlandC4Kernel<2>>(1.3);
+    EXPECT_LT(std::abs(c4.sumW - 1), std::abs(c2.sumW - 1));
+    EXPECT_LT(std::abs(c4.m[0][0] - 1), std::abs(c2.m[0][0] - 1));
+    const LatticeSums wide = latticeSums<WendlandC4Kernel<2>>(2.0);
+    EXPECT_NEAR(wide.sumW, 1.0, 6e-4);
+    EXPECT_NEAR(wide.m[0][0], 1.0, 2e-3);
+    EXPECT_NEAR(wide.sumGrad.x, 0.0, 1e-9);
 }
 
 TEST(PhysicsTerms, continuityAndPressureOfAPair)

@@ -3,7 +3,16 @@
 namespace sph
 {
 
-const char* kernelName(KernelChoice k) { return k == KernelChoice::wendlandC2 ? "wendlandC2" : "cubicSpline"; }
+const char* kernelName(KernelChoice k)
+{
+    switch (k)
+    {
+        case KernelChoice::wendlandC2: return "wendlandC2";
+        case KernelChoice::cubicSpline: return "cubicSpline";
+        case KernelChoice::wendlandC4: return "wendlandC4";
+    }
+    return "?";
+}
 
 const char* viscosityName(ViscosityChoice v)
 {

@@ -5,6 +5,7 @@
 #include "CubicSplineKernel.H"
 #include "LaminarViscosity.H"
 #include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 
 #include <cstddef>
 #include <string>
@@ -13,7 +14,8 @@
 namespace sph
 {
 
-enum class KernelChoice { wendlandC2, cubicSpline };
+// In the order of kernelNames() (SolverSettings.C): the keyword picks by index.
+enum class KernelChoice { wendlandC2, cubicSpline, wendlandC4 };
 // laminar*Corrected: the viscous sum divided by the kernel's own second
 // moment, -dim / sum_j V_j r_ij . grad_i W_ij (see LaminarViscosity.H).
 enum class ViscosityChoice { artificial, laminarHarmonic, laminarArithmetic, laminarHarmonicCorrected, laminarArithmeticCorrected };
@@ -28,6 +30,7 @@ template<int Dim, KernelChoice K, class Real = double>
 struct KernelOf;
 template<int Dim, class Real> struct KernelOf<Dim, KernelChoice::wendlandC2, Real> { using type = WendlandC2Kernel<Dim, Real>; };
 template<int Dim, class Real> struct KernelOf<Dim, KernelChoice::cubicSpline, Real> { using type = CubicSplineKernel<Dim, Real>; };
+template<int Dim, class Real> struct KernelOf<Dim, KernelChoice::wendlandC4, Real> { using type = WendlandC4Kernel<Dim, Real>; };
 
 template<int Dim_, KernelChoice K_, ViscosityChoice V_, MomentumChoice M_, DiffusionChoice D_, BoundaryChoice B_,
          PrecisionChoice P_ = PrecisionChoice::doublePrecision>

@@ -12,6 +12,8 @@ static const std::vector<EvaluatorEntry>& registry()
         addEvaluators2DCubic(l);
         addEvaluators3DWendland(l);
         addEvaluators3DCubic(l);
+        addEvaluators2DWendlandC4(l);
+        addEvaluators3DWendlandC4(l);
         return l;
     }();
     return list;

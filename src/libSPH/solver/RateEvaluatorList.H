@@ -42,5 +42,7 @@ void addEvaluators2DWendland(std::vector<EvaluatorEntry>& list);
 void addEvaluators2DCubic(std::vector<EvaluatorEntry>& list);
 void addEvaluators3DWendland(std::vector<EvaluatorEntry>& list);
 void addEvaluators3DCubic(std::vector<EvaluatorEntry>& list);
+void addEvaluators2DWendlandC4(std::vector<EvaluatorEntry>& list);
+void addEvaluators3DWendlandC4(std::vector<EvaluatorEntry>& list);
 
 } // namespace sph

@@ -14,7 +14,7 @@ namespace sph
 
 const std::vector<std::string>& kernelNames()
 {
-    static const std::vector<std::string> n{"wendlandC2", "cubicSpline"};
+    static const std::vector<std::string> n{"wendlandC2", "cubicSpline", "wendlandC4"};
     return n;
 }
 

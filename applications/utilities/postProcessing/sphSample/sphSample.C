@@ -8,8 +8,10 @@
 // at any time leaves postProcessing/ as it was.
 #include "CubicSplineKernel.H"
 #include "LineSampler.H"
+#include "SolverSettings.H"
 #include "TimeDirectory.H"
 #include "WendlandC2Kernel.H"
+#include "WendlandC4Kernel.H"
 #include "argList.H"
 #include "error.H"
 #include "fileOps.H"
@@ -78,7 +80,7 @@ std::function<double(double, double)> readKernel(const ArgList& args, int dims, 
     {
         std::cout << "Reading " << path << '\n';
         const Dictionary schemes = Dictionary::read(path);
-        name = schemes.getChoiceOrDefault("kernel", {"wendlandC2", "cubicSpline"}, "wendlandC2");
+        name = schemes.getChoiceOrDefault("kernel", kernelNames(), "wendlandC2");
         // The wall model decides what the velocity is next to a wall (RunState::noSlipWalls).
         if (const Dictionary* b = schemes.findDict("boundary"))
         {
@@ -93,6 +95,11 @@ std::function<double(double, double)> readKernel(const ArgList& args, int dims, 
     {
         if (dims == 2) return [](double r, double h) { return CubicSplineKernel<2>::W(r, h); };
         return [](double r, double h) { return CubicSplineKernel<3>::W(r, h); };
+    }
+    if (name == "wendlandC4")
+    {
+        if (dims == 2) return [](double r, double h) { return WendlandC4Kernel<2>::W(r, h); };
+        return [](double r, double h) { return WendlandC4Kernel<3>::W(r, h); };
     }
     if (dims == 2) return [](double r, double h) { return WendlandC2Kernel<2>::W(r, h); };
     return [](double r, double h) { return WendlandC2Kernel<3>::W(r, h); };
@@ -131,7 +138,8 @@ int main(int argc, char** argv)
         bool noSlipWalls = false;
         const auto W = readKernel(args, geometry.dimensions, kernelName, noSlipWalls);
         constexpr double support = WendlandC2Kernel<2>::support;
-        static_assert(CubicSplineKernel<2>::support == support, "both kernels reach 2 h");
+        static_assert(CubicSplineKernel<2>::support == support && WendlandC4Kernel<2>::support == support,
+                      "every kernel reaches 2 h");
         reportUnusedKeys(std::cout, dict);
 
         const std::string outName = std::filesystem::path(dictPath).filename().string();

@@ -54,5 +54,7 @@ void addCudaEvaluators2DWendland(std::vector<CudaEvaluatorEntry>& list);
 void addCudaEvaluators2DCubic(std::vector<CudaEvaluatorEntry>& list);
 void addCudaEvaluators3DWendland(std::vector<CudaEvaluatorEntry>& list);
 void addCudaEvaluators3DCubic(std::vector<CudaEvaluatorEntry>& list);
+void addCudaEvaluators2DWendlandC4(std::vector<CudaEvaluatorEntry>& list);
+void addCudaEvaluators3DWendlandC4(std::vector<CudaEvaluatorEntry>& list);
 
 } // namespace sph

@@ -12,6 +12,8 @@ std::unique_ptr<CudaEvaluator> makeCudaEvaluator(const FeatureKey& key)
         addCudaEvaluators2DCubic(l);
         addCudaEvaluators3DWendland(l);
         addCudaEvaluators3DCubic(l);
+        addCudaEvaluators2DWendlandC4(l);
+        addCudaEvaluators3DWendlandC4(l);
         return l;
     }();
     for (const auto& e : list)

@@ -1,0 +1,12 @@
+// Instantiates every supported combination of terms for 2-D with the wendlandC4 kernel.
+#include "RateEvaluatorList.H"
+
+namespace sph
+{
+
+void addEvaluators2DWendlandC4(std::vector<EvaluatorEntry>& list)
+{
+    addEvaluators<2, KernelChoice::wendlandC4>(list, std::make_index_sequence<nCombinationsPerKernel>{});
+}
+
+} // namespace sph
