@@ -181,8 +181,9 @@ TEST(SPHSystem, unsupportedCombinationListsTheSupportedOnes)
     catch (const FatalError& e)
     {
         EXPECT_NE(e.message().find("2D kernel:wendlandC2"), std::string::npos);
+        EXPECT_NE(e.message().find("3D kernel:wendlandC4"), std::string::npos);
     }
-    EXPECT_EQ(supportedFeatureKeys().size(), 480u);  // 2 dimensions x 2 kernels x 120 (both precisions)
+    EXPECT_EQ(supportedFeatureKeys().size(), 720u);  // 2 dimensions x 3 kernels x 120 (both precisions)
 }
 
 // 3-D: a still water column in a box of dynamic-boundary walls, and momentum
