@@ -26,7 +26,7 @@
 Writes validation.csv (one row per run), tips.csv (tips against time) and,
 unless --no-plot, tips.png, growth.png and particles_<res>_t<T>.png.
 
-Usage: rayleighTaylor.py [--no-plot] [--check] [--linear-only] caseDir runDir...
+Usage: rayleighTaylor.py [--no-plot] [--check] [--linear-only] [--pictures-only] caseDir runDir...
 --check exits 1 unless every run ended, the spike fell and the bubble rose."""
 import argparse
 import math
@@ -223,6 +223,9 @@ def main():
     ap.add_argument("--plots-from", metavar="TIPS_CSV",
                     help="only the plots, with the tip series of this tips.csv (runs brought back from another "
                          "host with packParticles.py: the pictures' time directories only)")
+    ap.add_argument("--pictures-only", action="store_true",
+                    help="only the particle pictures, standard beside multiphase, from the runs' time directories "
+                         "(also packParticles.py's fluid.npz of runs brought back from another host)")
     ap.add_argument("--linear-only", action="store_true",
                     help="the linear growth only, from each run's postProcessing/interface and log (no particle "
                          "fields needed: runs brought back from another host)")
@@ -233,6 +236,9 @@ def main():
     if args.linear_only:
         return linearOnly(args.case, args.runs, None if args.no_plot else plotGrowth)
 
+    if args.pictures_only:
+        particlePictures(args.case, {run: runInfo(run)[:3] for run in args.runs})
+        return 0
     if args.plots_from:
         return replot(args.case, args.runs, args.plots_from)
     rows, tipRows, series, failures = [], [], {}, []

@@ -2,7 +2,8 @@
 """Checks the Rayleigh-Taylor analysis's linear-growth parts on synthetic
 data: the tank's linear theory for a cos and a sin start, the projection of
 v_y on the run's mode, the sinh fit, and the run's parameters as read from
-its dictionaries (CTest: analysis_test_rayleighTaylor)."""
+its dictionaries, and the pictures made from particles brought back from
+another host (CTest: analysis_test_rayleighTaylor)."""
 
 import math
 import os
@@ -143,6 +144,36 @@ class RunParameters(unittest.TestCase):
             writeRun(os.path.join(root, "r"))
             with self.assertRaises(KeyError):
                 sphFields.word(os.path.join(root, "r", "system", "runParameters"), "mode")
+
+
+class PicturesOnly(unittest.TestCase):
+    def test_picturesFromPackedParticles(self):
+        """--pictures-only: one PNG per instant, standard beside multiphase,
+        from packParticles.py's fluid.npz (no fields, no logs)."""
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            self.skipTest("no matplotlib")
+        import subprocess
+        with tempfile.TemporaryDirectory() as root:
+            runs = []
+            for model in ("standard", "multiphase"):
+                run = os.path.join(root, "runs", "%s_dp5mm" % model)
+                writeRun(run)
+                with open(os.path.join(run, "system", "runParameters"), "w") as fh:
+                    fh.write("dp          0.005;\nA           0.15;\n")
+                for t in ("2.5", "5"):
+                    os.makedirs(os.path.join(run, t))
+                    g = np.mgrid[0.0025:1:0.05, 0.0025:2:0.05].reshape(2, -1).T
+                    np.savez(os.path.join(run, t, "fluid.npz"), xy=g, phase=(g[:, 1] > 1).astype(np.int8),
+                             vol=np.full(len(g), 0.0025))
+                runs.append(run)
+            r = subprocess.run([sys.executable, "-B", os.path.join(HERE, "rayleighTaylor.py"), "--pictures-only",
+                                root] + runs, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            made = sorted(f for f in os.listdir(root) if f.endswith(".png"))
+            self.assertEqual(made, ["particles_dp5mm_t2.5.png", "particles_dp5mm_t5.png"])
+            self.assertFalse(os.path.exists(os.path.join(root, "validation.csv")))
 
 
 if __name__ == "__main__":
