@@ -188,10 +188,12 @@ TEST(SPHSystem, unsupportedCombinationListsTheSupportedOnes)
 
 // 3-D: a still water column in a box of dynamic-boundary walls, and momentum
 // in a triply periodic box, through the 3-D particle loops.
-TEST(SPHSystem3D, stillTankStaysStill)
+// The still column's largest fluid speed after 0.15 s, as a share of sqrt(g H).
+static double stillTank3DSpeed(KernelChoice kernel)
 {
     SolverSettings s = settings2D(ViscosityChoice::artificial, MomentumChoice::standard, BoundaryChoice::dynamic);
     s.features.dim = 3;
+    s.features.kernel = kernel;
     s.dimensions = 3;
     s.g = Vector(0, 0, -9.81);
     const double dp = 0.02, H = 0.12;
@@ -215,10 +217,22 @@ TEST(SPHSystem3D, stillTankStaysStill)
             }
     SPHSystem sys(f, s);
     EXPECT_EQ(sys.evaluator().key().dim, 3);
+    EXPECT_EQ(sys.evaluator().key().kernel, kernel);
     run(sys, 0.15);
+    return maxFluidSpeed(sys.fields()) / std::sqrt(9.81 * H);
+}
+
+TEST(SPHSystem3D, stillTankStaysStill)
+{
     // Measured 0.06 % of sqrt(g H); a 3-D kernel normalised as 2-D, or a
     // missing z neighbour layer, sends the column flying.
-    EXPECT_LT(maxFluidSpeed(sys.fields()), 0.02 * std::sqrt(9.81 * H));
+    EXPECT_LT(stillTank3DSpeed(KernelChoice::wendlandC2), 0.02);
+}
+
+TEST(SPHSystem3D, stillTankStaysStillWithTheWendlandC4Kernel)
+{
+    // The 3-D C4 normalisation (495/(256 pi h^3)) through the solver's loops.
+    EXPECT_LT(stillTank3DSpeed(KernelChoice::wendlandC4), 0.02);
 }
 
 TEST(SPHSystem3D, momentumIsConservedInAPeriodicBox)
