@@ -63,14 +63,25 @@ def measures(x, phase, dp, lo, hi, periodicX=None):
             "interfaceLength": unlike * dp / 3, "keep": ~iso, "keepMask": ~iso}
 
 
-def scatterParticles(fig, ax, x, heavy, dp):
-    """Particles as squares of side dp (red heavy, blue light) in an axes
-    whose limits and aspect are already set."""
+def drawParticles(fig, ax, x, heavy, dp, dpi=130):
+    """The particles' phases (red heavy, blue light) as an image of the axes'
+    pixels at the PNG's dpi, each pixel coloured by its nearest particle and
+    left white farther than 1 dp from every particle (a void), in an axes whose
+    limits and aspect are already set. Squares of side dp drawn by scatter
+    fall below a pixel at 200,000 particles and leave white hairlines between
+    them that are not in the flow."""
     fig.canvas.draw()
     bbox = ax.get_window_extent().transformed(fig.dpi_scale_trans.inverted())
-    x0, x1 = ax.get_xlim()
-    side = 1.1 * dp / (x1 - x0) * bbox.width * 72  # points; 10 % overlap hides the hairlines
-    ax.scatter(x[:, 0], x[:, 1], c=np.where(heavy, "#c0392b", "#2e86c1"), s=side * side, marker="s", linewidths=0)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    nx, ny = max(int(bbox.width * dpi), 2), max(int(bbox.height * dpi), 2)
+    px = x0 + (np.arange(nx) + 0.5) * (x1 - x0) / nx
+    py = y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
+    gx, gy = np.meshgrid(px, py)
+    d, i = cKDTree(x[:, :2]).query(np.column_stack([gx.ravel(), gy.ravel()]), k=1)
+    red, blue = np.array([0.753, 0.224, 0.169]), np.array([0.180, 0.525, 0.757])
+    rgb = np.where(heavy[i][:, None], red, blue)
+    rgb[d > dp] = 1.0
+    ax.imshow(rgb.reshape(ny, nx, 3), origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest", aspect=ax.get_aspect())
 
 
 MODELS = ("standard", "multiphase", "multiphaseTangential")

@@ -286,7 +286,7 @@ def plot(case, series):
                 ax.set_aspect("equal")
                 ax.set_xlim(LO[0], HI[0])
                 ax.set_ylim(LO[1], HI[1])
-                interfaceQuality.scatterParticles(fig, ax, x, phase == 1, dp)
+                interfaceQuality.drawParticles(fig, ax, x, phase == 1, dp)
                 ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
                 ax.set_xticks([])
                 ax.set_yticks([])

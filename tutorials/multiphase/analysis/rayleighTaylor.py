@@ -408,7 +408,7 @@ def particlePictures(case, series):
                 ax.set_aspect("equal")
                 ax.set_xlim(0, L)
                 ax.set_ylim(0, H)
-                interfaceQuality.scatterParticles(fig, ax, x, phase == 1, dp)
+                interfaceQuality.drawParticles(fig, ax, x, phase == 1, dp)
                 ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
                 ax.set_xticks([])
                 ax.set_yticks([])
