@@ -64,12 +64,17 @@ def measures(x, phase, dp, lo, hi, periodicX=None):
 
 
 def drawParticles(fig, ax, x, heavy, dp, dpi=130):
-    """The particles' phases (red heavy, blue light) as an image of the axes'
-    pixels at the PNG's dpi, each pixel coloured by its nearest particle and
-    left white farther than 1 dp from every particle (a void), in an axes whose
-    limits and aspect are already set. Squares of side dp drawn by scatter
-    fall below a pixel at 200,000 particles and leave white hairlines between
-    them that are not in the flow."""
+    """The particles' phases, red heavy and blue light (nearestImage)."""
+    red, blue = np.array([0.753, 0.224, 0.169]), np.array([0.180, 0.525, 0.757])
+    nearestImage(fig, ax, x, np.where(np.asarray(heavy)[:, None], red, blue), dp, dpi)
+
+
+def nearestImage(fig, ax, x, rgb, reach, dpi=130):
+    """Points coloured rgb (one row each) as an image of the axes' pixels at
+    the PNG's dpi, each pixel in the colour of its nearest point and white
+    farther than reach from every point (a void), in an axes whose limits are
+    already set. Markers drawn by scatter fall below a pixel at 200,000
+    particles and leave white hairlines between them that are not in the flow."""
     fig.canvas.draw()
     bbox = ax.get_window_extent().transformed(fig.dpi_scale_trans.inverted())
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
@@ -78,10 +83,10 @@ def drawParticles(fig, ax, x, heavy, dp, dpi=130):
     py = y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
     gx, gy = np.meshgrid(px, py)
     d, i = cKDTree(x[:, :2]).query(np.column_stack([gx.ravel(), gy.ravel()]), k=1)
-    red, blue = np.array([0.753, 0.224, 0.169]), np.array([0.180, 0.525, 0.757])
-    rgb = np.where(heavy[i][:, None], red, blue)
-    rgb[d > dp] = 1.0
-    ax.imshow(rgb.reshape(ny, nx, 3), origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest", aspect=ax.get_aspect())
+    image = np.asarray(rgb, float)[i]
+    image[d > reach] = 1.0
+    ax.imshow(image.reshape(ny, nx, 3), origin="lower", extent=(x0, x1, y0, y1), interpolation="nearest",
+              aspect=ax.get_aspect())
 
 
 MODELS = ("standard", "multiphase", "multiphaseTangential")

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Checks the interface-quality numbers and the phase pictures of the
 instability analyses on square lattices whose answers are known by counting:
-a flat interface, a hole, a particle alone among the other phase, and a
-periodic box (CTest: analysis_test_interfaceQuality)."""
+a flat interface, a hole, a particle alone among the other phase, a
+periodic box, and the pictures drawn from them (CTest: analysis_test_interfaceQuality)."""
 
 import os
 import sys
@@ -98,6 +98,22 @@ class Pictures(unittest.TestCase):
         white = np.all(rgb == 1.0, axis=2)
         self.assertTrue(white[ny // 4, nx // 2], "the hole's centre is white")
         self.assertFalse(white[:, : nx // 4].any(), "nothing white away from the hole")
+
+    def test_givenColoursAndNoReachFillEveryPixel(self):
+        # the pipe's interFoam cells: colours of their own, no voids in a mesh
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        x, phase, lo, hi = lattice()
+        keep = np.hypot(x[:, 0] - 20 * DP, x[:, 1] - 10 * DP) >= 3 * DP
+        green = np.tile([0.0, 1.0, 0.0], (keep.sum(), 1))
+        fig, ax = plt.subplots(figsize=(4, 1))
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        iq.nearestImage(fig, ax, x[keep], green, np.inf)
+        rgb = np.asarray(ax.get_images()[0].get_array())
+        plt.close(fig)
+        self.assertTrue(np.all(rgb == [0.0, 1.0, 0.0]))
 
 
 if __name__ == "__main__":

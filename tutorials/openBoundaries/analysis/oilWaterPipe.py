@@ -71,8 +71,9 @@ for _family, _module in (("multiphase", "sphFields.py"), ("twoPhase", "exact.py"
         if os.path.isfile(os.path.join(_d, _module)):
             sys.path.insert(0, _d)
             break
-import exact      # noqa: E402
-import sphFields  # noqa: E402
+import exact             # noqa: E402
+import interfaceQuality  # noqa: E402
+import sphFields         # noqa: E402
 
 # Thresholds of the pattern names (patternName): the share of station lines
 # crossed exactly once by the interface below which the flow is dispersed,
@@ -176,17 +177,18 @@ def dispersedShare(x, phase, dp):
     return out / max(1, len(x))
 
 
-def pipePicture(case, name, points, L, D, title, **style):
-    """pipe_<name>.png: the points along the pipe, markers sized by their count."""
+def pipePicture(case, name, points, rgb, reach, L, D, title):
+    """pipe_<name>.png: the points along the pipe, each pixel in the colour
+    (rgb, one row per point) of its nearest point, white farther than reach."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(12, 2.2))
-    ax.scatter(points[:, 0], points[:, 1], s=min(20, max(0.3, 3e4 / len(points))), linewidths=0, **style)
     ax.set_xlim(0, L)
     ax.set_ylim(0, D)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
+    interfaceQuality.nearestImage(fig, ax, points, rgb, reach)
     sphFields.savePng(fig, os.path.join(case, "pipe_%s.png" % name))
     plt.close(fig)
 
@@ -434,8 +436,10 @@ def analyseInterFoam(case, run, plot):
         row["wallTime"] = float(clock[-1]) if clock else float("nan")
     if plot:
         # the cells (one per SPH particle, the same lattice) coloured by alpha.water
-        pipePicture(case, row["run"], C, L, D, "%s, t = %s s (red: oil, blue: water)" % (row["run"], last),
-                    marker="s", c=alpha, cmap="RdBu", vmin=-0.2, vmax=1.2)
+        # (a mesh has no voids: every pixel takes its cell's colour)
+        import matplotlib
+        rgb = matplotlib.colormaps["RdBu"]((np.asarray(alpha) + 0.2) / 1.4)[:, :3]
+        pipePicture(case, row["run"], C, rgb, np.inf, L, D, "%s, t = %s s (red: oil, blue: water)" % (row["run"], last))
     failures = [] if row["ended"] else ["%s: interFoam did not reach its end time" % row["run"]]
     return row, (xc, h), failures
 
@@ -570,8 +574,9 @@ def analyse(case, run, plot):
     row["pattern"] = patternName(row)
     addDeveloped(row, par)
     if plot:
-        pipePicture(case, row["run"], x, L, D, "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last),
-                    c=np.where(phase == 1, "#d95f02", "#1f78b4"))
+        oil, water = np.array([0.851, 0.373, 0.008]), np.array([0.122, 0.471, 0.706])
+        pipePicture(case, row["run"], x, np.where((phase == 1)[:, None], oil, water), row["dp"], L, D,
+                    "%s, t = %s s (orange: oil, blue: water)" % (row["run"], last))
     return row, (xc, h), failures
 
 
