@@ -519,6 +519,14 @@ def main(argv):
         print("makeCase.py: caseParameters: unknown advection '%s'; valid: particle xsph" % par["advection"],
               file=sys.stderr)
         return 1
+    if par.get("timeScheme", "symplectic") not in ("symplectic", "verlet"):
+        print("makeCase.py: caseParameters: unknown timeScheme '%s'; valid: symplectic verlet" % par["timeScheme"],
+              file=sys.stderr)
+        return 1
+    if par.get("neighbourListReuse", "no") not in ("yes", "no"):
+        print("makeCase.py: caseParameters: neighbourListReuse '%s' is not yes or no" % par["neighbourListReuse"],
+              file=sys.stderr)
+        return 1
     if opts["--start"] not in ("rest", "layered"):
         print("makeCase.py: unknown start '%s'; valid: rest layered" % opts["--start"], file=sys.stderr)
         return 1
@@ -604,7 +612,7 @@ oil
           """// The paper's multiphase model (section 2.2): eq. 12 momentum, multiphase
 // Tait (phaseProperties), shifting and h_var.
 kernel          wendlandC2;
-timeScheme      symplectic;
+timeScheme      %s;   // caseParameters
 momentum        multiphase;
 viscosity       %s
 densityDiffusion %s
@@ -613,9 +621,12 @@ shifting        { type fickian; coefficient 2; maxDisplacement 0.1; correctVeloc
 smoothingLength { type variable; k 1; epsilon 0.1; }
 advectionVelocity %s
 surfaceTension  %s
-""" % (viscosity, diffusion, par.get("correctVelocity", "no"), advectionVelocity,
+neighbourListSkin  %s;   // caseParameters
+neighbourListReuse %s;   // caseParameters (the CUDA backend's)
+""" % (par.get("timeScheme", "symplectic"), viscosity, diffusion, par.get("correctVelocity", "no"), advectionVelocity,
        "{ type csf; sigma %s; }   // water (the first phase) against oil" % g(sigma) if sigma > 0
-       else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters"), meta)
+       else "{ type none; }   // makeCase.py --sigma: the oil-water sigma of caseParameters",
+       g(par.get("neighbourListSkin", 0.05)), par.get("neighbourListReuse", "no")), meta)
 
     # eq. 29 across each inlet: r from the inlet's centre line
     rWater = "(y - %s)" % g(D / 2)
