@@ -13,6 +13,7 @@
 #include "ParticleShifting.H"
 #include "XsphAdvection.H"
 #include "TaitEquationOfState.H"
+#include "ThrustScratch.cuh"
 #include "TimeSchemeUpdates.H"
 #include "VariableSmoothingLength.H"
 #include "error.H"
@@ -563,6 +564,7 @@ private:
     DeviceArray<unsigned> keys_, keysSorted_;
     DeviceArray<int> index_, sorted_, cellStart_;
     DeviceArray<unsigned char> sortTemp_;
+    mutable ThrustScratch scratch_;  // the reductions' temporary storage
     DeviceArray<Vector> gatherVector_;
     DeviceArray<double> gatherScalar_;
     DeviceArray<int> gatherInt_;
@@ -742,7 +744,7 @@ CudaSystem::~CudaSystem() = default;
 void CudaSystem::buildCells(const Vector* x, double radius, bool reorderParticles)
 {
     cellRadius_ = radius;
-    const Box box = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    const Box box = thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                              thrust::counting_iterator<int>(ni_), BoxOf{x},
                                              Box{Vector(DBL_MAX, DBL_MAX, DBL_MAX), Vector(-DBL_MAX, -DBL_MAX, -DBL_MAX)},
                                              BoxUnion());
@@ -869,7 +871,7 @@ bool CudaSystem::listServes(const Vector* x)
     {
         return false;
     }
-    const ListDrift d = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    const ListDrift d = thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                                  thrust::counting_iterator<int>(ni_),
                                                  DriftOf{listPositions_, x, listCount_.data(), settings_.periodic},
                                                  ListDrift{0, 0}, DriftMax());
@@ -886,7 +888,7 @@ bool CudaSystem::listServes(const Vector* x)
 
 int CudaSystem::largestNeighbourCount() const
 {
-    return thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    return thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                     thrust::counting_iterator<int>(ni_), CountOf{listCount_.data()}, 0, Max());
 }
 
@@ -999,7 +1001,7 @@ StepReport CudaSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::f
     if (limits.adjust)
     {
         const Limits l = thrust::transform_reduce(
-            thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(ni_),
+            thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(ni_),
             LimitsOf{kind_.data(), h_.data(), ace_.data(), c_.data(), sigma_.data()},
             Limits{DBL_MAX, DBL_MAX, DBL_MAX}, LimitsMin());
         dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_, limitedBy);
@@ -1015,7 +1017,7 @@ void CudaSystem::updateSmoothingLength()
 {
     rhoHat_.resize(n_);
     evaluator_->pilotDensity(grid_, inputs(x_.data(), u_.data(), rho_.data()), settings_.h0, rhoHat_.data());
-    const LogSum s = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    const LogSum s = thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                               thrust::counting_iterator<int>(ni_), LogOf{kind_.data(), rhoHat_.data()},
                                               LogSum{0, 0}, LogAdd());
     if (s.count == 0)
@@ -1026,7 +1028,7 @@ void CudaSystem::updateSmoothingLength()
     smoothingLengthKernel<<<blocks(n_), block>>>(ni_, kind_.data(), rhoHat_.data(), settings_.smoothingLengthCoeffs,
                                                  logG, settings_.h0, h_.data());
     cudaCheck(cudaGetLastError(), "smoothing length kernel");
-    hMax_ = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    hMax_ = thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                      thrust::counting_iterator<int>(ni_), ValueOf{h_.data()}, 0.0, Max());
     timer_->mark(PhaseTimer::interactions);
     if (listFromEarlierStep_ ? !listServes(x_.data()) : hostEvaluator_->support() * hMax_ > cellRadius_)
@@ -1069,7 +1071,7 @@ ShiftInputs CudaSystem::shiftInputs() const
 
 void CudaSystem::check(const Vector* x, const Vector* u, const double* rho)
 {
-    const int bad = thrust::transform_reduce(thrust::device, thrust::counting_iterator<int>(0),
+    const int bad = thrust::transform_reduce(thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0),
                                              thrust::counting_iterator<int>(ni_),
                                              BadIndexOf{ConstState{x, u, rho}, settings_.periodic, bounds_.allowedMin,
                                                         bounds_.allowedMax},
