@@ -6,6 +6,12 @@ set_target_properties(gpuPhysicsFunctions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_test(NAME gpuPhysicsFunctions COMMAND gpuPhysicsFunctions)
 set_tests_properties(gpuPhysicsFunctions PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
 
+add_executable(gpuThrustScratch gpuThrustScratch.cu)
+target_link_libraries(gpuThrustScratch SPH)
+set_target_properties(gpuThrustScratch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME gpuThrustScratch COMMAND gpuThrustScratch)
+set_tests_properties(gpuThrustScratch PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
+
 add_executable(sphCompareFields sphCompareFields.C)
 target_link_libraries(sphCompareFields SPH)
 set_target_properties(sphCompareFields PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

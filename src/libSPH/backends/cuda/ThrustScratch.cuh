@@ -65,6 +65,9 @@ public:
         used_.erase(it);
     }
 
+    // Blocks held, free and in use (tests).
+    std::size_t blocks() const { return free_.size() + used_.size(); }
+
 private:
     std::multimap<std::size_t, char*> free_;
     std::map<char*, std::size_t> used_;
