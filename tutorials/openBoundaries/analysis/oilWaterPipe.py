@@ -18,8 +18,11 @@ steadyState window).
   crossings per station line (the crossings of the sampled water
   fraction from one phase to the other, CROSSING: their time mean, and
   the share of lines crossed exactly once, 1 for stratified layers), the share of dispersed particles (all neighbours within 2 dp
-  of the other phase; SPH only) and of smeared cells (interFoam only), and
-  a pattern name from that share and the roughness, the same criterion
+  of the other phase; SPH only) and of smeared cells (interFoam only),
+  the dispersed drops of each phase in the downstream half (connected
+  regions that do not span it: count, mean and largest equivalent
+  diameter; both codes), and a pattern name from the crossings and the
+  roughness, the same criterion
   for both codes (thresholds in PATTERN; a first criterion, not calibrated
   against the experiments);
 - the particle count over the run;
@@ -79,6 +82,8 @@ import sphFields         # noqa: E402
 # crossed exactly once by the interface below which the flow is dispersed,
 # and the roughness (in D) above which a stratified flow is wavy.
 PATTERN = {"stratified": 0.9, "wavy": 0.05}
+# the fewest particles (or cells) of a dispersed drop (drops())
+DROP_POINTS = 3
 # the largest share of its particles a sound run gains or loses (--test)
 COUNT_TOLERANCE = 0.02
 # Time means span the run's last half, at most its last AVERAGE_SECONDS:
@@ -175,6 +180,43 @@ def dispersedShare(x, phase, dp):
         if len(others) >= 3 and all(phase[j] != phase[i] for j in others):
             out += 1
     return out / max(1, len(x))
+
+
+def drops(points, water, spacing, D, L):
+    """The dispersed drops of each phase in the pipe's downstream half
+    (L/2 < x < L, 0 < y < D): its connected regions (points of one phase
+    closer than 1.5 spacings joined; a lattice's diagonal neighbours
+    included) of at least DROP_POINTS points that do not span the half's
+    length, as the continuous layers do (one or two particles or cells
+    alone are strays, not resolved drops: dispersedShare counts the SPH
+    ones). Their count per phase and the diameter of a circle of their area
+    (spacing^2 a point), mean and largest over both phases, in mm. The same
+    measure for particles (spacing dp) and for cells (their spacing)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+    inHalf = (points[:, 0] > 0.5 * L) & (points[:, 0] < L) & (points[:, 1] > 0) & (points[:, 1] < D)
+    out, diameters = {}, []
+    for name, mine in (("Water", water), ("Oil", ~water)):
+        p = points[inHalf & mine, :2]
+        count = 0
+        if len(p):
+            pairs = cKDTree(p).query_pairs(1.5 * spacing, output_type="ndarray")
+            graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(p), len(p)))
+            n, label = connected_components(graph, directed=False)
+            size = np.bincount(label, minlength=n)
+            lo = np.full(n, np.inf)
+            hi = np.full(n, -np.inf)
+            np.minimum.at(lo, label, p[:, 0])
+            np.maximum.at(hi, label, p[:, 0])
+            spans = (lo < 0.5 * L + 2 * spacing) & (hi > L - 2 * spacing)
+            drop = ~spans & (size >= DROP_POINTS)
+            count = int(drop.sum())
+            diameters += list(np.sqrt(4 * size[drop] * spacing ** 2 / np.pi))
+        out["drops" + name] = count
+    out["dropDiameterMean_mm"] = round(1e3 * float(np.mean(diameters)), 3) if diameters else 0.0
+    out["dropDiameterMax_mm"] = round(1e3 * float(np.max(diameters)), 3) if diameters else 0.0
+    return out
 
 
 def pipePicture(case, name, points, rgb, reach, L, D, title):
@@ -425,6 +467,9 @@ def analyseInterFoam(case, run, plot):
         row["interfaceHeight_x%g" % round(x * 1000)] = round(float(np.interp(x, xc, h) * D), 6)
     row["roughness"] = round(float(np.std(h[down])), 4)
     row["smearedShare"] = round(float(((alpha > 0.1) & (alpha < 0.9) & inPipe).sum() / inPipe.sum()), 4)
+    from scipy.spatial import cKDTree
+    spacing = float(np.median(cKDTree(C[:, :2]).query(C[:, :2], k=2)[0][:, 1]))
+    row.update(drops(C, np.asarray(alpha) > 0.5, spacing, D, L))
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
     addStationHeights(row, run, D)
@@ -567,6 +612,7 @@ def analyse(case, run, plot):
         row["interfaceHeight_x%g" % round(xs * 1000)] = round(float(np.interp(xs, xc, h) * D), 6)
     row["roughness"] = round(float(np.nanstd(h[down])), 4)
     row["dispersedShare"] = round(dispersedShare(x, phase, dp), 4)
+    row.update(drops(x, phase == 0, dp, D, L))
     row["dpdx"] = meanGradient(run, L)
     addProfiles(row, run)
     addStationHeights(row, run, D)
@@ -585,7 +631,8 @@ def writeComparison(case, rows):
     twin (runs named <case>_laminar[_sigma] and <case>_interFoam[_sigma]),
     and the developed laminar state of the case where it defines the measure."""
     byName = {r["run"]: r for r in rows}
-    keys = ["holdupDownstream", "roughness", "interfaceCrossings", "stratifiedShare", "dpdx"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
+    keys = ["holdupDownstream", "roughness", "interfaceCrossings", "stratifiedShare", "dpdx", "dropsWater", "dropsOil",
+            "dropDiameterMean_mm", "dropDiameterMax_mm"] + sorted(k for k in rows[0] if k.startswith("interfaceHeight_x")) \
         + sorted(k for k in rows[0] if k.startswith("meanWaterHeight_x")) \
         + sorted((k for k in rows[0] if k.startswith("Umax_x")), key=lambda k: int(k[6:]))
     out = []
