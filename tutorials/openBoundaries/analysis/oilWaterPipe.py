@@ -172,14 +172,12 @@ def holdupAlong(x, phase, vol, D, L, nBins):
 
 
 def dispersedShare(x, phase, dp):
+    """The share of particles isolated in the other phase (the instability
+    analyses' criterion, interfaceQuality.isolated)."""
     from scipy.spatial import cKDTree
-    tree = cKDTree(x[:, :2])
-    out = 0
-    for i, js in enumerate(tree.query_ball_point(x[:, :2], 2 * dp)):
-        others = [j for j in js if j != i]
-        if len(others) >= 3 and all(phase[j] != phase[i] for j in others):
-            out += 1
-    return out / max(1, len(x))
+    if len(x) == 0:
+        return 0.0
+    return float(interfaceQuality.isolated(cKDTree(x[:, :2]), x, phase, dp).mean())
 
 
 def drops(points, water, spacing, D, L):
