@@ -47,8 +47,9 @@ SPH_HD BufferState bufferStateOf(int i, const OpenBoundaryZone& z, const Neighbo
     const Vector xm = z.mirror(self.x);
     double sumW = 0, sumP = 0;
     Vector sumU;
-    grid.forEachNeighbour(-1, xm, PackedPositions{P}, K::support * hMax, [&](int j, const Vector&, double r2) {
-        const PackedParticle& pj = P[j];
+    const PackedRecordCursor records{P};
+    grid.forEachNeighbour(-1, xm, records, K::support * hMax, [&](int j, const Vector&, double r2) {
+        const PackedParticle pj = records.record(j);
         if (!isFluidKind(pj.kind))
         {
             return;

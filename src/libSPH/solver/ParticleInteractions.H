@@ -40,8 +40,9 @@ SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const PackedParticle* 
     }
     double sumW = 0, sumP = 0;
     Vector sumRhoR, sumU;
-    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
-        const PackedParticle& pj = P[j];
+    const PackedRecordCursor records{P};
+    grid.forEachNeighbour(i, self.x, records, K::support * k.hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle pj = records.record(j);
         if (isBoundaryKind(pj.kind))
         {
             return;
@@ -103,8 +104,9 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
     R drho = 0, sigma = 0, moment = 0;
 
     const double radius = F::Kernel::support * k.hMax;
-    grid.forEachNeighbour(i, self.x, PackedPositions{P}, radius, [&](int j, const Vector& rijD, double r2D) {
-        const PackedParticleOf<R> pj = loadPacked(P, j);
+    const PackedRecordCursor<R> records{P};
+    grid.forEachNeighbour(i, self.x, records, radius, [&](int j, const Vector& rijD, double r2D) {
+        const PackedParticleOf<R> pj = records.record(j);
         const R hij = R(0.5) * (hi + R(pj.h));
         const R r2 = R(r2D);
         const R r = std::sqrt(r2);
@@ -230,8 +232,9 @@ SPH_HD ShiftingGradient shiftingGradientOf(int i, const NeighbourGrid& grid, con
     {
         return s;
     }
-    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
-        const PackedParticle& pj = P[j];
+    const PackedRecordCursor records{P};
+    grid.forEachNeighbour(i, self.x, records, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle pj = records.record(j);
         const double hij = 0.5 * (self.h + pj.h);
         const double r = std::sqrt(r2);
         if (r >= K::support * hij)
@@ -289,8 +292,9 @@ SPH_HD Vector colourGradientOf(int i, const NeighbourGrid& grid, const PackedPar
         return n;
     }
     const double ci = colourOf(self.phase);
-    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
-        const PackedParticle& pj = P[j];
+    const PackedRecordCursor records{P};
+    grid.forEachNeighbour(i, self.x, records, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle pj = records.record(j);
         const double hij = 0.5 * (self.h + pj.h);
         const double r = std::sqrt(r2);
         if (isBoundaryKind(pj.kind) || r >= K::support * hij)
@@ -315,8 +319,9 @@ SPH_HD Vector surfaceTensionOf(int i, const NeighbourGrid& grid, const PackedPar
     }
     const Vector nHat = n[i] / mag(n[i]);
     Moments moments;
-    grid.forEachNeighbour(i, self.x, PackedPositions{P}, K::support * hMax, [&](int j, const Vector& rij, double r2) {
-        const PackedParticle& pj = P[j];
+    const PackedRecordCursor records{P};
+    grid.forEachNeighbour(i, self.x, records, K::support * hMax, [&](int j, const Vector& rij, double r2) {
+        const PackedParticle pj = records.record(j);
         const double hij = 0.5 * (self.h + pj.h);
         const double r = std::sqrt(r2);
         if (isBoundaryKind(pj.kind) || r >= K::support * hij || !reliableNormal(n[j], pj.h))

@@ -5,6 +5,8 @@
 #include "Vector.H"
 #include "hostDevice.H"
 
+#include <cstddef>
+
 namespace sph
 {
 
@@ -62,25 +64,35 @@ SPH_HD inline PackedParticleOf<R> packParticle(const RateInputs& in, int i)
             in.kind[i]};
 }
 
-// Neighbour j's whole record in 16-byte loads on the GPU (the compiler
-// left alone issues one 8-byte load per field: the pair loops wait on the
-// L1 for those gathers); a plain copy on the host.
+// Neighbour j's record in 16-byte loads on the GPU (the compiler left
+// alone issues one 8-byte load per field: the pair loops wait on the L1
+// for those gathers), words [first, last) of it into r; a plain copy on
+// the host.
 template<class R>
-SPH_HD inline PackedParticleOf<R> loadPacked(const PackedParticleOf<R>* P, int j)
+SPH_HD inline void loadPackedWords(const PackedParticleOf<R>* P, int j, int first, int last, PackedParticleOf<R>& r)
 {
 #ifdef __CUDA_ARCH__
-    constexpr int words = sizeof(PackedParticleOf<R>) / sizeof(double2);
-    PackedParticleOf<R> r;
     const double2* from = reinterpret_cast<const double2*>(P + j);
     double2* to = reinterpret_cast<double2*>(&r);
-    for (int k = 0; k < words; ++k)
+    for (int k = first; k < last; ++k)
     {
         to[k] = __ldg(from + k);
     }
-    return r;
 #else
-    return P[j];
+    (void)first, (void)last;
+    r = P[j];
 #endif
+}
+
+template<class R>
+inline constexpr int packedWords = sizeof(PackedParticleOf<R>) / 16;
+
+template<class R>
+SPH_HD inline PackedParticleOf<R> loadPacked(const PackedParticleOf<R>* P, int j)
+{
+    PackedParticleOf<R> r;
+    loadPackedWords(P, j, 0, packedWords<R>, r);
+    return r;
 }
 
 // The positions of packed particles, for NeighbourGrid::forEachNeighbour.
@@ -92,6 +104,54 @@ struct PackedPositions
 };
 template<class R>
 PackedPositions(const PackedParticleOf<R>*) -> PackedPositions<R>;
+
+// Positions for forEachNeighbour that keep what they load: the walk reads
+// candidate j's position (the record's first two 16-byte words: x, and h
+// beside it) and, if j is in range, calls the pair body, which takes the
+// rest of j's record from record(j) without loading the position again
+// (the rates of the 3-D dam break loaded it twice: three 8-byte loads for
+// the range check, then the whole record; doc/cuda.md, "Record loads").
+// Valid because every walk calls the body for j right after reading x[j].
+template<class R>
+struct PackedRecordCursor
+{
+    static constexpr int headWords = 2;
+    static_assert(offsetof(PackedParticleOf<R>, h) + sizeof(R) <= 16 * headWords, "x and h in the head");
+
+    const PackedParticleOf<R>* p;
+    mutable PackedParticleOf<R> last{};
+
+    SPH_HD const Vector& operator[](int j) const
+    {
+#ifdef __CUDA_ARCH__
+        loadPackedWords(p, j, 0, headWords, last);
+        return last.x;
+#else
+        return p[j].x;
+#endif
+    }
+    // A new record, not one kept in the cursor: what the cursor keeps from
+    // one candidate to the next is live across the loop, and a kept tail
+    // went to local memory (ptxas: 80 bytes of stack instead of 24).
+    SPH_HD PackedParticleOf<R> record(int j) const
+    {
+#ifdef __CUDA_ARCH__
+        PackedParticleOf<R> r;
+        const double2* head = reinterpret_cast<const double2*>(&last);
+        double2* to = reinterpret_cast<double2*>(&r);
+        for (int k = 0; k < headWords; ++k)
+        {
+            to[k] = head[k];
+        }
+        loadPackedWords(p, j, headWords, packedWords<R>, r);
+        return r;
+#else
+        return p[j];
+#endif
+    }
+};
+template<class R>
+PackedRecordCursor(const PackedParticleOf<R>*) -> PackedRecordCursor<R>;
 
 struct RateOutputs
 {

@@ -73,7 +73,7 @@ __global__ void pilotDensityKernel(int n, NeighbourGrid grid, const PackedPartic
 }
 
 template<class K>
-__global__ void shiftingGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax,
+__global__ void __launch_bounds__(interactionBlock, 4) shiftingGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax,
                                        ShiftingOutputs out)
 {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
