@@ -72,6 +72,9 @@ __global__ void pilotDensityKernel(int n, NeighbourGrid grid, const PackedPartic
     }
 }
 
+// Held to 4 blocks (128 registers): its records come in 16-byte words
+// now (ParticleRates.H), which took it from 128 to 138 registers and 3
+// blocks a multiprocessor; with the bound, 8 bytes of spills.
 template<class K>
 __global__ void __launch_bounds__(interactionBlock, 4) shiftingGradientKernel(int n, NeighbourGrid grid, const PackedParticle* P, double hMax,
                                        ShiftingOutputs out)
