@@ -25,6 +25,15 @@ if(SPH_HAVE_CUDA)
     # host compiler keeps its own warnings.
     target_compile_options(SPH PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
     set_target_properties(SPH PROPERTIES CUDA_RUNTIME_LIBRARY Static)
+    # The pair kernels' single-precision division and square root as the
+    # hardware's approximations (2 ulp) and float subnormals flushed: the
+    # float rates do about twelve divisions a pair, each a long IEEE
+    # sequence otherwise (the 3-D float rates kernel: 44 kB of code
+    # against 33 kB). Only `precision float` computes in single precision;
+    # the double kernels are untouched (doc/cuda.md, "Precision").
+    file(GLOB SPH_CUDA_PAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/cuda/cudaEvaluators*.cu)
+    set_source_files_properties(${SPH_CUDA_PAIR_SOURCES} PROPERTIES COMPILE_OPTIONS
+                                "-prec-div=false;-prec-sqrt=false;-ftz=true")
 endif()
 target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}

@@ -122,11 +122,18 @@ struct NeighbourGrid
         if (list.covers(i, radius))
         {
             const int count = list.count[i];
-            for (int k = 0; k < count; ++k)
+            const bool periodic = box.any();
+            // i's column of the list, stepped through by pointer (the
+            // index k * stride + i cost a 64-bit multiply a candidate)
+            const int* entry = list.entries + i;
+            for (int k = 0; k < count; ++k, entry += list.stride)
             {
-                const int j = list.entries[k * list.stride + i];
+                const int j = *entry;
                 const Vector& xj = x[j];
-                const Vector rij = xi - (xj + box.nearestImageOffset(xi - xj));
+                // Without periodic axes the offset is zero: no image to
+                // find (the same rij, bit for bit, in fewer operations).
+                const Vector d = xi - xj;
+                const Vector rij = periodic ? xi - (xj + box.nearestImageOffset(d)) : d;
                 const double r2 = magSqr(rij);
                 if (r2 < r2max)
                 {
