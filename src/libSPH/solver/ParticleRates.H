@@ -87,14 +87,6 @@ SPH_HD inline void loadPackedWords(const PackedParticleOf<R>* P, int j, int firs
 template<class R>
 inline constexpr int packedWords = sizeof(PackedParticleOf<R>) / 16;
 
-template<class R>
-SPH_HD inline PackedParticleOf<R> loadPacked(const PackedParticleOf<R>* P, int j)
-{
-    PackedParticleOf<R> r;
-    loadPackedWords(P, j, 0, packedWords<R>, r);
-    return r;
-}
-
 // The positions of packed particles, for NeighbourGrid::forEachNeighbour.
 template<class R = double>
 struct PackedPositions
