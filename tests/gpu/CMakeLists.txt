@@ -12,6 +12,12 @@ set_target_properties(gpuThrustScratch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 add_test(NAME gpuThrustScratch COMMAND gpuThrustScratch)
 set_tests_properties(gpuThrustScratch PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
 
+add_executable(gpuRecordCursor gpuRecordCursor.cu)
+target_link_libraries(gpuRecordCursor SPH)
+set_target_properties(gpuRecordCursor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME gpuRecordCursor COMMAND gpuRecordCursor)
+set_tests_properties(gpuRecordCursor PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
+
 add_executable(sphCompareFields sphCompareFields.C)
 target_link_libraries(sphCompareFields SPH)
 set_target_properties(sphCompareFields PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
