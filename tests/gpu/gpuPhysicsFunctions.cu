@@ -5,6 +5,7 @@
 #include "TaitEquationOfState.H"
 #include "WendlandC2Kernel.H"
 #include "WendlandC4Kernel.H"
+#include "gpuTestDevice.cuh"
 
 #include <cmath>
 #include <cstdio>
@@ -92,15 +93,10 @@ int compare(const char* name, double tolerance)
 
 int main()
 {
-    int n = 0;
-    if (cudaGetDeviceCount(&n) != cudaSuccess || n == 0)
+    if (!gpuPresent())
     {
-        std::printf("No CUDA device: skipped\n");
-        return 77;
+        return skippedTest;
     }
-    cudaDeviceProp prop;
-    cudaGetDeviceProperties(&prop, 0);
-    std::printf("Device: %s (sm_%d%d)\n", prop.name, prop.major, prop.minor);
     // Device and host may contract a*b+c into FMA differently: round-off only.
     const int failures = compare<double>("double", 1e-13) + compare<float>("float", 1e-5);
     std::printf("%d passed, %d failed\n", 2 - failures, failures);

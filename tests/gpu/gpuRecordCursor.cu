@@ -4,6 +4,7 @@
 // walk read other candidates' positions between two bodies (the cursor's
 // head belongs to the candidate read last). Exit 77 (skipped) without a GPU.
 #include "ParticleRates.H"
+#include "gpuTestDevice.cuh"
 
 #include <cstdio>
 #include <cstring>
@@ -112,11 +113,9 @@ int check(const char* name)
 
 int main()
 {
-    int devices = 0;
-    if (cudaGetDeviceCount(&devices) != cudaSuccess || devices == 0)
+    if (!gpuPresent())
     {
-        std::printf("no CUDA device: skipped\n");
-        return 77;
+        return skippedTest;
     }
     const int failures = check<double>("double") + check<float>("float");
     std::printf("%d passed, %d failed\n", 2 - failures, failures);

@@ -3,6 +3,7 @@
 // and repeated reductions through it give the right value without new
 // blocks. Exit 77 (skipped) without a GPU.
 #include "ThrustScratch.cuh"
+#include "gpuTestDevice.cuh"
 
 #include <cstdio>
 #include <thrust/execution_policy.h>
@@ -35,11 +36,9 @@ void expect(bool ok, const char* what)
 
 int main()
 {
-    int devices = 0;
-    if (cudaGetDeviceCount(&devices) != cudaSuccess || devices == 0)
+    if (!gpuPresent())
     {
-        std::printf("no CUDA device: skipped\n");
-        return 77;
+        return skippedTest;
     }
     {
         ThrustScratch s;
