@@ -111,7 +111,10 @@ struct NeighbourGrid
 
     // Calls f(j, rij, r2) for every particle j != i with |rij| < radius,
     // rij = x_i - x_j with the periodic image offset applied. x[j] gives
-    // the position of j (a Vector array or an accessor of packed particles).
+    // the position of j (a Vector array or an accessor of packed particles);
+    // every walk calls f(j, ...) right after reading x[j] and reads no
+    // other position in between, which PackedRecordCursor relies on
+    // (ParticleRates.H: the body takes the rest of the record x[j] began).
     // Through the list where it covers i and the radius (same pairs, same
     // order, same arithmetic), else through the cells. i < 0: xi is a point
     // of no particle (the list holds particle i's neighbours: the cells).
