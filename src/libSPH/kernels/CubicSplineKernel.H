@@ -20,36 +20,46 @@ struct CubicSplineKernel
         return Dim == 2 ? Real(10) / (Real(7) * pi * h * h) : Real(1) / (pi * h * h * h);
     }
 
+    // alpha_D h^Dim: W and grad W take 1/h once and multiply by its powers
+    // (one division a call instead of three: doc/cuda.md, "Pair arithmetic").
+    static constexpr Real alphaUnit =
+        Dim == 2 ? Real(10) / (Real(7) * Real(3.14159265358979323846)) : Real(1) / Real(3.14159265358979323846);
+    SPH_HD static Real inverseLengthPower(Real ih) { return Dim == 2 ? ih * ih : ih * ih * ih; }
+
     SPH_HD static Real W(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
+        const Real a = alphaUnit * inverseLengthPower(ih);
         if (q < 1)
         {
-            return alpha(h) * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
+            return a * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
         }
         const Real b = 2 - q;
-        return alpha(h) * Real(0.25) * b * b * b;
+        return a * Real(0.25) * b * b * b;
     }
 
     // grad_i W_ij = F(r, h) (r_i - r_j), F = (dW/dq) / (h r).
     SPH_HD static Real gradFactor(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
+        const Real a = alphaUnit * inverseLengthPower(ih) * (ih * ih);
         if (q < 1)
         {
             // dW/dq / q = alpha (-3 + 9/4 q): finite at q = 0.
-            return alpha(h) * (Real(-3) + Real(2.25) * q) / (h * h);
+            return a * (Real(-3) + Real(2.25) * q);
         }
         const Real b = 2 - q;
-        return alpha(h) * Real(-0.75) * b * b / (h * h * q);
+        return a * Real(-0.75) * b * b / q;
     }
 };
 

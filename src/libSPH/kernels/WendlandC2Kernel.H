@@ -21,28 +21,36 @@ struct WendlandC2Kernel
         return Dim == 2 ? Real(7) / (Real(4) * pi * h * h) : Real(21) / (Real(16) * pi * h * h * h);
     }
 
+    // alpha_D h^Dim: W and grad W take 1/h once and multiply by its powers
+    // (one division a call instead of three: doc/cuda.md, "Pair arithmetic").
+    static constexpr Real alphaUnit =
+        Dim == 2 ? Real(7) / (Real(4) * Real(3.14159265358979323846)) : Real(21) / (Real(16) * Real(3.14159265358979323846));
+    SPH_HD static Real inverseLengthPower(Real ih) { return Dim == 2 ? ih * ih : ih * ih * ih; }
+
     SPH_HD static Real W(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
         const Real a = 1 - Real(0.5) * q;
-        return alpha(h) * a * a * a * a * (2 * q + 1);
+        return alphaUnit * inverseLengthPower(ih) * a * a * a * a * (2 * q + 1);
     }
 
     // grad_i W_ij = F(r, h) (r_i - r_j): dW/dr = -5 alpha q (1 - q/2)^3 / h,
     // divided by r.
     SPH_HD static Real gradFactor(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
         const Real a = 1 - Real(0.5) * q;
-        return Real(-5) * alpha(h) * a * a * a / (h * h);
+        return Real(-5) * alphaUnit * inverseLengthPower(ih) * (ih * ih) * a * a * a;
     }
 };
 

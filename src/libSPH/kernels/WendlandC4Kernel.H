@@ -22,30 +22,38 @@ struct WendlandC4Kernel
         return Dim == 2 ? Real(9) / (Real(4) * pi * h * h) : Real(495) / (Real(256) * pi * h * h * h);
     }
 
+    // alpha_D h^Dim: W and grad W take 1/h once and multiply by its powers
+    // (one division a call instead of three: doc/cuda.md, "Pair arithmetic").
+    static constexpr Real alphaUnit =
+        Dim == 2 ? Real(9) / (Real(4) * Real(3.14159265358979323846)) : Real(495) / (Real(256) * Real(3.14159265358979323846));
+    SPH_HD static Real inverseLengthPower(Real ih) { return Dim == 2 ? ih * ih : ih * ih * ih; }
+
     SPH_HD static Real W(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
         const Real a = 1 - Real(0.5) * q;
         const Real a2 = a * a;
-        return alpha(h) * a2 * a2 * a2 * ((Real(35) / Real(12)) * q * q + 3 * q + 1);
+        return alphaUnit * inverseLengthPower(ih) * a2 * a2 * a2 * ((Real(35) / Real(12)) * q * q + 3 * q + 1);
     }
 
     // grad_i W_ij = F(r, h) (r_i - r_j): dW/dq = -14/3 alpha q (1 - q/2)^5
     // (1 + 5/2 q), divided by h r = h^2 q.
     SPH_HD static Real gradFactor(Real r, Real h)
     {
-        const Real q = r / h;
+        const Real ih = 1 / h;
+        const Real q = r * ih;
         if (q >= support)
         {
             return 0;
         }
         const Real a = 1 - Real(0.5) * q;
         const Real a2 = a * a;
-        return (Real(-14) / Real(3)) * alpha(h) * a2 * a2 * a * (1 + Real(2.5) * q) / (h * h);
+        return (Real(-14) / Real(3)) * alphaUnit * inverseLengthPower(ih) * (ih * ih) * a2 * a2 * a * (1 + Real(2.5) * q);
     }
 };
 

@@ -5,6 +5,7 @@
 // Fourtakas et al. (2019): the dynamic part only, rho_j - rho_i less its
 // hydrostatic part rho0 [(1 + rho0 g . r_ji / B)^(1/gamma) - 1].
 // Applied between fluid particles of the same phase.
+#include "InverseSquareDistance.H"
 #include "Vector.H"
 
 #include <cmath>
@@ -12,33 +13,59 @@
 namespace sph
 {
 
-// psi_ij . grad_i W_ij for psi along r_ji = -r_ij, with the density difference given.
+// psi_ij . grad_i W_ij for psi along r_ji = -r_ij, with the density
+// difference and the pair's 1/(r^2 + 0.01 h^2) given (InverseSquareDistance.H).
+template<class Real>
+SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> drho, NoDeduce<Real> mj,
+                                        NoDeduce<Real> rhoj, const VectorT<Real>& rij,
+                                        InverseSquareDistance<Real> inverse, const VectorT<Real>& gradW)
+{
+    return deltaHc0 * 2 * drho * (-dot(rij, gradW)) * inverse.value * mj / rhoj;
+}
+
 template<class Real>
 SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> drho, NoDeduce<Real> mj,
                                         NoDeduce<Real> rhoj, const VectorT<Real>& rij, NoDeduce<Real> r2,
                                         NoDeduce<Real> h, const VectorT<Real>& gradW)
 {
-    return deltaHc0 * 2 * drho * (-dot(rij, gradW)) / (r2 + Real(0.01) * h * h) * mj / rhoj;
+    return densityDiffusionTerm<Real>(deltaHc0, drho, mj, rhoj, rij, inverseSquareDistance<Real>(r2, h), gradW);
 }
 
-// Hydrostatic density difference rho_j - rho_i (Fourtakas et al. 2019):
-// p_j - p_i = rho0 g . r_ji in a fluid at rest, turned into a density by
-// Tait's equation. gDotRji = g . (r_j - r_i), g with its sign.
+// Fourtakas' hydrostatic density difference rho0 [(1 + x)^(1/gamma) - 1],
+// x = rho0 g . r_ji / B, with the constants of one phase formed once (a
+// pair loop builds it for particle i before its neighbours: the
+// divisions by B, gamma and the series' denominators are not paid a pair).
+template<class Real = double>
+struct HydrostaticDensity
+{
+    Real rho0, a, rho0a, xPerGr, c1, c2, c3, c4;
+
+    SPH_HD HydrostaticDensity(NoDeduce<Real> rho0_, NoDeduce<Real> B, NoDeduce<Real> gamma)
+        : rho0(rho0_), a(1 / gamma), rho0a(rho0_ * a), xPerGr(rho0_ / B), c1((a - 1) * Real(0.5)),
+          c2((a - 2) * (Real(1) / 3)), c3((a - 3) * Real(0.25)), c4((a - 4) * (Real(1) / 5))
+    {
+    }
+
+    SPH_HD Real difference(NoDeduce<Real> gDotRji) const
+    {
+        const Real x = xPerGr * gDotRji;
+        // |x| = gamma g.r / c0^2 is about 1e-3 for neighbours in a weakly
+        // compressible fluid: the binomial series to x^5 (truncation below
+        // 2e-11 of the result for |x| < 0.01) replaces a pow per pair, 18 % of
+        // a laminar step's time (doc/performance.md).
+        if (std::abs(x) < Real(0.01))
+        {
+            return rho0a * x * (1 + c1 * x * (1 + c2 * x * (1 + c3 * x * (1 + c4 * x))));
+        }
+        return rho0 * std::expm1(a * std::log1p(x));   // pow(1 + x, a) - 1, without rounding 1 + x
+    }
+};
+
 template<class Real = double>
 SPH_HD inline Real hydrostaticDensityDifference(NoDeduce<Real> rho0, NoDeduce<Real> B, NoDeduce<Real> gamma,
                                                NoDeduce<Real> gDotRji)
 {
-    const Real x = rho0 * gDotRji / B;
-    const Real a = 1 / gamma;
-    // |x| = gamma g.r / c0^2 is about 1e-3 for neighbours in a weakly
-    // compressible fluid: the binomial series to x^5 (truncation below
-    // 2e-11 of the result for |x| < 0.01) replaces a pow per pair, 18 % of
-    // a laminar step's time (doc/performance.md).
-    if (std::abs(x) < Real(0.01))
-    {
-        return rho0 * a * x * (1 + (a - 1) / 2 * x * (1 + (a - 2) / 3 * x * (1 + (a - 3) / 4 * x * (1 + (a - 4) / 5 * x))));
-    }
-    return rho0 * std::expm1(a * std::log1p(x));   // pow(1 + x, a) - 1, without rounding 1 + x
+    return HydrostaticDensity<Real>(rho0, B, gamma).difference(gDotRji);
 }
 
 } // namespace sph

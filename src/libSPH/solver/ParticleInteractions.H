@@ -102,6 +102,11 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
     const PhaseConstants& phasei = phases[phi];
     V acc, accViscous;
     R drho = 0, sigma = 0, moment = 0;
+    // What depends on i's phase alone, formed before the neighbours: the
+    // compiler does not hoist it out of the branches that use it.
+    const R alphai = R(phasei.alpha);
+    const V gravity = vectorCast<R>(k.bodyAcceleration);
+    const R deltaC0 = R(k.delta) * R(phasei.c0);
 
     const double radius = F::Kernel::support * k.hMax;
     const PackedRecordCursor<R> records{P};
@@ -116,6 +121,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
         }
         const V rij = vectorCast<R>(rijD);
         const V gradW = K::gradFactor(r, hij) * rij;
+        const InverseSquareDistance<R> inverse = inverseSquareDistance<R>(r2, hij);
         const bool jWall = isBoundaryKind(pj.kind);
         const V vij = ui - vectorCast<R>(pj.u);
         const R mj = R(pj.m), rhoj = R(pj.rho);
@@ -140,17 +146,19 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
                 R drhoji = rhoj - rhoi;
                 if constexpr (F::diffusion == DiffusionChoice::fourtakas)
                 {
-                    drhoji -= hydrostaticDensityDifference<R>(R(phasei.rho0), R(phasei.B), R(phasei.gamma),
-                                                              R(-dot(k.bodyAcceleration, rijD)));
+                    // formed a pair: held across the loop its constants spilled
+                    const HydrostaticDensity<R> hydrostatic(R(phasei.rho0), R(phasei.B), R(phasei.gamma));
+                    drhoji -= hydrostatic.difference(-dot(gravity, rij));
                 }
-                drho += densityDiffusionTerm<R>(R(k.delta) * hij * R(phasei.c0), drhoji, mj, rhoj, rij, r2, hij, gradW);
+                drho += densityDiffusionTerm<R>(deltaC0 * hij, drhoji, mj, rhoj, rij, inverse, gradW);
             }
         }
         R viscousPi = 0;
         if constexpr (!F::laminar)
         {
-            const R alpha = R(0.5) * R(phasei.alpha + phases[pj.phase].alpha);
-            viscousPi = artificialViscosityPi<R>(alpha, hij, ci, R(pj.c), rhoi, rhoj, vij, rij, r2);
+            // the same value for a pair of one phase, without a conversion a pair
+            const R alpha = pj.phase == phi ? alphai : R(0.5 * (phasei.alpha + phases[pj.phase].alpha));
+            viscousPi = artificialViscosityPi<R>(alpha, hij, ci, R(pj.c), rhoi, rhoj, vij, rij, inverse);
         }
         if constexpr (F::momentum == MomentumChoice::standard)
         {
@@ -172,7 +180,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
                 moment += laplacianMoment<R>(mj / rhoj, hij, rij, r2, gradW);
             }
         }
-        const R s = std::fabs(hij * dot(vij, rij) / (r2 + R(0.01) * hij * hij));
+        const R s = std::fabs(hij * dot(vij, rij) * inverse.value);
         sigma = s > sigma ? s : sigma;
     });
     if constexpr (F::laplacianCorrection)

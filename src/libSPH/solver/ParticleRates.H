@@ -111,13 +111,22 @@ struct PackedRecordCursor
     static_assert(offsetof(PackedParticleOf<R>, h) + sizeof(R) <= 16 * headWords, "x and h in the head");
 
     const PackedParticleOf<R>* p;
-    mutable PackedParticleOf<R> last{};
+#ifdef __CUDA_ARCH__
+    // The head as the words it was loaded in, read back field by field: a
+    // head kept as a record written through a cast pointer stayed in local
+    // memory (a store a candidate that nothing read).
+    mutable double2 head[headWords];
+#endif
 
-    SPH_HD const Vector& operator[](int j) const
+    SPH_HD Vector operator[](int j) const
     {
 #ifdef __CUDA_ARCH__
-        loadPackedWords(p, j, 0, headWords, last);
-        return last.x;
+        const double2* from = reinterpret_cast<const double2*>(p + j);
+        for (int k = 0; k < headWords; ++k)
+        {
+            head[k] = __ldg(from + k);
+        }
+        return Vector(head[0].x, head[0].y, head[1].x);
 #else
         return p[j].x;
 #endif
@@ -129,7 +138,6 @@ struct PackedRecordCursor
     {
 #ifdef __CUDA_ARCH__
         PackedParticleOf<R> r;
-        const double2* head = reinterpret_cast<const double2*>(&last);
         double2* to = reinterpret_cast<double2*>(&r);
         for (int k = 0; k < headWords; ++k)
         {
