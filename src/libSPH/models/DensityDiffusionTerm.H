@@ -32,14 +32,15 @@ SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> 
 }
 
 // Fourtakas' hydrostatic density difference rho0 [(1 + x)^(1/gamma) - 1],
-// x = rho0 g . r_ji / B, with the constants of one phase formed once (a
-// pair loop builds it for particle i before its neighbours: the
-// divisions by B, gamma and the series' denominators are not paid a pair).
+// x = rho0 g . r_ji / B, with the constants of one phase formed once (the
+// rates take them from RateCoefficients, one per phase and arithmetic:
+// no division by B or gamma, no conversion from double, a pair).
 template<class Real = double>
 struct HydrostaticDensity
 {
-    Real rho0, a, rho0a, xPerGr, c1, c2, c3, c4;
+    Real rho0 = 0, a = 0, rho0a = 0, xPerGr = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
 
+    HydrostaticDensity() = default;  // the zero difference (a phase table's unused entries)
     SPH_HD HydrostaticDensity(NoDeduce<Real> rho0_, NoDeduce<Real> B, NoDeduce<Real> gamma)
         : rho0(rho0_), a(1 / gamma), rho0a(rho0_ * a), xPerGr(rho0_ / B), c1((a - 1) * Real(0.5)),
           c2((a - 2) * (Real(1) / 3)), c3((a - 3) * Real(0.25)), c4((a - 4) * (Real(1) / 5))

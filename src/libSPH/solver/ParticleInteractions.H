@@ -146,9 +146,7 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
                 R drhoji = rhoj - rhoi;
                 if constexpr (F::diffusion == DiffusionChoice::fourtakas)
                 {
-                    // formed a pair: held across the loop its constants spilled
-                    const HydrostaticDensity<R> hydrostatic(R(phasei.rho0), R(phasei.B), R(phasei.gamma));
-                    drhoji -= hydrostatic.difference(-dot(gravity, rij));
+                    drhoji -= k.template hydrostaticOf<R>(phi).difference(-dot(gravity, rij));
                 }
                 drho += densityDiffusionTerm<R>(deltaC0 * hij, drhoji, mj, rhoj, rij, inverse, gradW);
             }

@@ -1,11 +1,13 @@
 #pragma once
 // What the particle loops read and write, as plain pointers into the
 // structure of arrays (one view struct rather than dozens of arguments).
+#include "DensityDiffusionTerm.H"
 #include "PhaseTable.H"
 #include "Vector.H"
 #include "hostDevice.H"
 
 #include <cstddef>
+#include <type_traits>
 
 namespace sph
 {
@@ -173,6 +175,42 @@ struct RateCoefficients
     Vector bodyAcceleration;  // g + extra body force: the hydrostatic field walls extrapolate with
     double delta = 0;         // density diffusion coefficient
     double hMax = 0;          // largest h: the search radius is support * hMax
+    // Fourtakas' hydrostatic series of each phase in both arithmetics:
+    // formed once an evaluation, not a pair (in the pair loop they cost two
+    // divisions and three conversions from double a pair; held across it,
+    // spilled registers).
+    HydrostaticDensity<double> hydrostatic[PhaseTable::maxPhases];
+    HydrostaticDensity<float> hydrostaticFloat[PhaseTable::maxPhases];
+
+    template<class R>
+    SPH_HD const HydrostaticDensity<R>& hydrostaticOf(int phase) const
+    {
+        if constexpr (std::is_same_v<R, float>)
+        {
+            return hydrostaticFloat[phase];
+        }
+        else
+        {
+            return hydrostatic[phase];
+        }
+    }
 };
+
+// The coefficients of one evaluation of the rates (both backends build them so).
+inline RateCoefficients rateCoefficientsOf(const Vector& bodyAcceleration, double delta, double hMax,
+                                           const PhaseTable& phases)
+{
+    RateCoefficients k;
+    k.bodyAcceleration = bodyAcceleration;
+    k.delta = delta;
+    k.hMax = hMax;
+    for (int i = 0; i < phases.n; ++i)
+    {
+        const PhaseConstants& ph = phases[i];
+        k.hydrostatic[i] = HydrostaticDensity<double>(ph.rho0, ph.B, ph.gamma);
+        k.hydrostaticFloat[i] = HydrostaticDensity<float>(float(ph.rho0), float(ph.B), float(ph.gamma));
+    }
+    return k;
+}
 
 } // namespace sph

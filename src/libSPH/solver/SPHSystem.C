@@ -86,10 +86,8 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
     arho_.resize(f_.size());
     sigma_.resize(f_.size());
 
-    RateCoefficients k;
-    k.bodyAcceleration = settings_.g + settings_.bodyForce;
-    k.delta = settings_.densityDiffusionDelta;
-    k.hMax = hMax_;
+    const RateCoefficients k = rateCoefficientsOf(settings_.g + settings_.bodyForce, settings_.densityDiffusionDelta,
+                                                   hMax_, phases);
 
     if (settings_.features.boundary == BoundaryChoice::noSlip)
     {

@@ -959,10 +959,8 @@ void CudaSystem::evaluate(const Vector* x, const Vector* u, double* rho)
                                                  uViscous_.data());
     cudaCheck(cudaGetLastError(), "equation of state kernel");
     const RateInputs in = inputs(x, u, rho);
-    RateCoefficients k;
-    k.bodyAcceleration = settings_.g + settings_.bodyForce;
-    k.delta = settings_.densityDiffusionDelta;
-    k.hMax = hMax_;
+    const RateCoefficients k = rateCoefficientsOf(settings_.g + settings_.bodyForce, settings_.densityDiffusionDelta,
+                                                   hMax_, phases);
     if (settings_.features.boundary == BoundaryChoice::noSlip)
     {
         evaluator_->wallState(grid_, in, phases, k, WallOutputs{p_.data(), rho, uViscous_.data()});
