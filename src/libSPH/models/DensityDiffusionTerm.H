@@ -31,10 +31,13 @@ SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> 
     return densityDiffusionTerm<Real>(deltaHc0, drho, mj, rhoj, rij, inverseSquareDistance<Real>(r2, h), gradW);
 }
 
-// Fourtakas' hydrostatic density difference rho0 [(1 + x)^(1/gamma) - 1],
-// x = rho0 g . r_ji / B, with the constants of one phase formed once (the
-// rates take them from RateCoefficients, one per phase and arithmetic:
-// no division by B or gamma, no conversion from double, a pair).
+// Hydrostatic density difference rho_j - rho_i (Fourtakas et al. 2019):
+// p_j - p_i = rho0 g . r_ji in a fluid at rest, turned into a density by
+// Tait's equation, rho0 [(1 + x)^(1/gamma) - 1] with x = rho0 g . r_ji / B;
+// gDotRji = g . (r_j - r_i), g with its sign. The constants of one phase
+// are formed once (the rates take them from RateCoefficients, one per
+// phase and arithmetic: no division by B or gamma, no conversion from
+// double, a pair).
 template<class Real = double>
 struct HydrostaticDensity
 {

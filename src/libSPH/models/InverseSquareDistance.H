@@ -3,7 +3,7 @@
 // distance that the artificial viscosity (eq. 9), the density diffusion
 // term and the time step's sigma each divide by. A pair loop forms it once
 // and hands it to all three (three divisions a pair become one; a float
-// division is some eight instructions on the GPU, doc/cuda.md "Pair
+// division is five instructions on the GPU, doc/cuda.md "Pair
 // arithmetic"); its own type keeps the overloads that take it apart from
 // those that take r^2.
 #include "hostDevice.H"
