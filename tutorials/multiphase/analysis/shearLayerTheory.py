@@ -53,17 +53,10 @@ def growthRate(k, dU, d, rho1, rho2):
     return float(max(0.0, (k * c.imag).max())) if c.size else 0.0
 
 
-def profileGrowthRate(y, U, rho, k):
-    """The largest growth rate [1/s] of wavenumber k for any sampled profile
-    U(y), rho(y) on a uniform grid y between walls at its ends (phi = 0
-    there). The linearised inviscid equations without gravity give, for the
-    streamfunction amplitude phi and the phase speed c,
-        (rho ((U - c) phi' - U' phi))' = k^2 rho (U - c) phi,
-    linear in c: a generalised eigenvalue problem A phi = c B phi, written in
-    flux form (rho, U and U' at the half points), so that a density jump
-    keeps the pressure continuous. What a measured (smooth, density-
-    weighted) SPH profile supports, where the broken line only matches its
-    thickness."""
+def _rayleighProblem(y, U, rho, k):
+    """A phi = c B phi for the interior points of the uniform grid y (phi = 0
+    at its ends): the Rayleigh equation with variable density in flux form
+    (see profileGrowthRate)."""
     y, U, rho = (np.asarray(a, dtype=float) for a in (y, U, rho))
     dy = y[1] - y[0]
     n = len(y) - 2                     # interior points
@@ -87,9 +80,38 @@ def profileGrowthRate(y, U, rho, k):
                     B[i, g - 1] += cb
         A[i, i] -= k * k * rho[j] * U[j]
         B[i, i] -= k * k * rho[j]
-    c = scipy.linalg.eigvals(A, B)
+    return A, B
+
+
+def profileGrowthRate(y, U, rho, k):
+    """The largest growth rate [1/s] of wavenumber k for any sampled profile
+    U(y), rho(y) on a uniform grid y between walls at its ends (phi = 0
+    there). The linearised inviscid equations without gravity give, for the
+    streamfunction amplitude phi and the phase speed c,
+        (rho ((U - c) phi' - U' phi))' = k^2 rho (U - c) phi,
+    linear in c: a generalised eigenvalue problem A phi = c B phi, written in
+    flux form (rho, U and U' at the half points), so that a density jump
+    keeps the pressure continuous. What a measured (smooth, density-
+    weighted) SPH profile supports, where the broken line only matches its
+    thickness."""
+    c = scipy.linalg.eigvals(*_rayleighProblem(y, U, rho, k))
     c = c[np.isfinite(c)]
     return float(max(0.0, (k * c.imag).max())) if c.size else 0.0
+
+
+def profileEigenmode(y, U, rho, k):
+    """The fastest-growing mode of the same problem: (growth rate [1/s], its
+    complex phase speed c, its streamfunction amplitude phi on every point
+    of y, zero at the walls; the perturbation is Re(phi(y) e^{i k (x - c t)}),
+    u = dpsi/dy, v = -dpsi/dx). Normalised to phi = 1 where |phi| is largest."""
+    c, V = scipy.linalg.eig(*_rayleighProblem(y, U, rho, k))
+    keep = np.isfinite(c)
+    c, V = c[keep], V[:, keep]
+    m = int(np.argmax(c.imag))
+    phi = np.zeros(len(y), dtype=complex)
+    phi[1:-1] = V[:, m]
+    phi /= phi[np.argmax(np.abs(phi))]
+    return float(max(0.0, k * c[m].imag)), complex(c[m]), phi
 
 
 def selfCheck():

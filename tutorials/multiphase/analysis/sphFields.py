@@ -41,6 +41,39 @@ def readField(path):
     return data.reshape(n, width) if width == 3 else data
 
 
+def writeField(path, values):
+    """Replaces the values of an existing field file (same count, class and
+    format, header and comments kept), atomically (temporary file, then
+    rename): how a script edits a start that sphParticles wrote."""
+    with open(path, "rb") as fh:
+        raw = fh.read()
+    head = raw[:4096].decode("latin-1")
+    block, end = _header(head)
+    cls = re.search(r"\bclass\s+(\w+)\s*;", block).group(1)
+    fmt = re.search(r"\bformat\s+(\w+)\s*;", block).group(1)
+    dtype, width = _CLASS_SHAPE[cls]
+    m = re.compile(rb"\n\s*(\d+)\s*\n\(").search(raw, end)
+    n = int(m.group(1))
+    values = np.asarray(values, dtype=dtype).reshape(n, width) if width == 3 else np.asarray(values, dtype=dtype)
+    if len(values) != n:
+        raise ValueError("%s: %d values for a field of %d" % (path, len(values), n))
+    start = m.end()
+    if fmt == "binary":
+        body = values.astype(dtype).tobytes()
+        stop = start + n * width * np.dtype(dtype).itemsize
+    else:
+        stop = raw.index(b")\n\n", start) if width == 1 else raw.index(b"\n)", start) + 1
+        if width == 3:
+            body = ("\n" + "".join("(%.17g %.17g %.17g)\n" % tuple(v) for v in values)).encode("ascii")
+        else:
+            fmtOne = "%d\n" if dtype == np.int32 else "%.17g\n"
+            body = ("\n" + "".join(fmtOne % v for v in values)).encode("ascii")
+    tmp = path + ".tmp"
+    with open(tmp, "wb") as fh:
+        fh.write(raw[:start] + body + raw[stop:])
+    os.replace(tmp, path)
+
+
 def phaseNames(path):
     """phaseNames (a b ...) from the header of a phase field file."""
     with open(path, "rb") as fh:
