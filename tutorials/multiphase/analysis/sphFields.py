@@ -16,12 +16,13 @@ def _header(text):
     return m.group(1), m.end()
 
 
-def readField(path):
-    """The values of one field file as a numpy array (N or N x 3)."""
+def _listLayout(path):
+    """(raw bytes, format, dtype, width, count, offset of the first value,
+    offset of the list's end) of a field file: ascii lists end at ")" after
+    the values' last line; binary ones after count x width values."""
     with open(path, "rb") as fh:
         raw = fh.read()
-    head = raw[:4096].decode("latin-1")
-    block, end = _header(head)
+    block, end = _header(raw[:4096].decode("latin-1"))
     cls = re.search(r"\bclass\s+(\w+)\s*;", block).group(1)
     fmt = re.search(r"\bformat\s+(\w+)\s*;", block).group(1)
     dtype, width = _CLASS_SHAPE[cls]
@@ -32,11 +33,19 @@ def readField(path):
     n = int(m.group(1))
     start = m.end()
     if fmt == "binary":
-        count = n * width
-        data = np.frombuffer(raw, dtype=dtype, count=count, offset=start)
+        stop = start + n * width * np.dtype(dtype).itemsize
     else:
-        body = raw[start:raw.index(b")\n\n", start) if width == 1 else raw.index(b"\n)", start)]
-        text = body.decode("ascii").replace("(", " ").replace(")", " ")
+        stop = raw.index(b")\n\n", start) if width == 1 else raw.index(b"\n)", start) + 1
+    return raw, fmt, dtype, width, n, start, stop
+
+
+def readField(path):
+    """The values of one field file as a numpy array (N or N x 3)."""
+    raw, fmt, dtype, width, n, start, stop = _listLayout(path)
+    if fmt == "binary":
+        data = np.frombuffer(raw, dtype=dtype, count=n * width, offset=start)
+    else:
+        text = raw[start:stop].decode("ascii").replace("(", " ").replace(")", " ")
         data = np.array(text.split(), dtype=dtype)
     return data.reshape(n, width) if width == 3 else data
 
@@ -45,29 +54,17 @@ def writeField(path, values):
     """Replaces the values of an existing field file (same count, class and
     format, header and comments kept), atomically (temporary file, then
     rename): how a script edits a start that sphParticles wrote."""
-    with open(path, "rb") as fh:
-        raw = fh.read()
-    head = raw[:4096].decode("latin-1")
-    block, end = _header(head)
-    cls = re.search(r"\bclass\s+(\w+)\s*;", block).group(1)
-    fmt = re.search(r"\bformat\s+(\w+)\s*;", block).group(1)
-    dtype, width = _CLASS_SHAPE[cls]
-    m = re.compile(rb"\n\s*(\d+)\s*\n\(").search(raw, end)
-    n = int(m.group(1))
-    values = np.asarray(values, dtype=dtype).reshape(n, width) if width == 3 else np.asarray(values, dtype=dtype)
-    if len(values) != n:
-        raise ValueError("%s: %d values for a field of %d" % (path, len(values), n))
-    start = m.end()
+    raw, fmt, dtype, width, n, start, stop = _listLayout(path)
+    values = np.asarray(values, dtype=dtype)
+    if values.shape != ((n, width) if width == 3 else (n,)):
+        raise ValueError("%s: values of shape %s for a field of %d x %d" % (path, values.shape, n, width))
     if fmt == "binary":
-        body = values.astype(dtype).tobytes()
-        stop = start + n * width * np.dtype(dtype).itemsize
+        body = values.tobytes()
+    elif width == 3:
+        body = ("\n" + "".join("(%.17g %.17g %.17g)\n" % tuple(v) for v in values)).encode("ascii")
     else:
-        stop = raw.index(b")\n\n", start) if width == 1 else raw.index(b"\n)", start) + 1
-        if width == 3:
-            body = ("\n" + "".join("(%.17g %.17g %.17g)\n" % tuple(v) for v in values)).encode("ascii")
-        else:
-            fmtOne = "%d\n" if dtype == np.int32 else "%.17g\n"
-            body = ("\n" + "".join(fmtOne % v for v in values)).encode("ascii")
+        one = "%d\n" if dtype == np.int32 else "%.17g\n"
+        body = ("\n" + "".join(one % v for v in values)).encode("ascii")
     tmp = path + ".tmp"
     with open(tmp, "wb") as fh:
         fh.write(raw[:start] + body + raw[stop:])
