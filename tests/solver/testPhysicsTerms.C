@@ -129,11 +129,11 @@ TEST(PhysicsTerms, artificialViscosityOnlyWhenApproaching)
     const Vector rij(1e-3, 0, 0);
     const double h = 1.3e-3;
     // Approaching: v_ij . r_ij < 0
-    const double pi = artificialViscosityPi(0.1, h, 20, 20, 1000, 1000, Vector(-1, 0, 0), rij, 1e-6);
+    const double pi = artificialViscosityPi(0.1, h, 20, 20, 1000, 1000, Vector(-1, 0, 0), rij, inverseSquareDistance(1e-6, h));
     const double mu = h * -1e-3 / (1e-6 + 0.01 * h * h);
     EXPECT_DOUBLE_EQ(pi, -0.1 * 20 * mu / 1000);
     EXPECT_GT(pi, 0);
-    EXPECT_EQ(artificialViscosityPi(0.1, h, 20, 20, 1000, 1000, Vector(1, 0, 0), rij, 1e-6), 0.0);
+    EXPECT_EQ(artificialViscosityPi(0.1, h, 20, 20, 1000, 1000, Vector(1, 0, 0), rij, inverseSquareDistance(1e-6, h)), 0.0);
 }
 
 TEST(PhysicsTerms, densityDiffusionMovesTowardsTheNeighbour)
@@ -142,11 +142,11 @@ TEST(PhysicsTerms, densityDiffusionMovesTowardsTheNeighbour)
     const double h = 1.3e-3;
     const Vector gradW = WendlandC2Kernel<2>::gradFactor(1e-3, h) * rij;
     // A denser neighbour raises rho_i; a lighter one lowers it.
-    EXPECT_GT(densityDiffusionTerm(0.1 * h * 20, +1, 1e-3, 1000, rij, 1e-6, h, gradW), 0);
-    EXPECT_LT(densityDiffusionTerm(0.1 * h * 20, -1, 1e-3, 1000, rij, 1e-6, h, gradW), 0);
+    EXPECT_GT(densityDiffusionTerm(0.1 * h * 20, +1, 1e-3, 1000, rij, inverseSquareDistance(1e-6, h), gradW), 0);
+    EXPECT_LT(densityDiffusionTerm(0.1 * h * 20, -1, 1e-3, 1000, rij, inverseSquareDistance(1e-6, h), gradW), 0);
     // Hydrostatic part: the particle above (g . r_ji < 0) is lighter.
-    EXPECT_LT(hydrostaticDensityDifference(1000, 1e5, 7, -9.81 * 0.01), 0);
-    EXPECT_NEAR(hydrostaticDensityDifference(1000, 1e5, 7, -9.81 * 0.01), 1000 * (std::pow(1 - 1000 * 9.81 * 0.01 / 1e5, 1.0 / 7) - 1), 1e-12);
+    EXPECT_LT(HydrostaticDensity<double>(1000, 1e5, 7).difference(-9.81 * 0.01), 0);
+    EXPECT_NEAR(HydrostaticDensity<double>(1000, 1e5, 7).difference(-9.81 * 0.01), 1000 * (std::pow(1 - 1000 * 9.81 * 0.01 / 1e5, 1.0 / 7) - 1), 1e-12);
 }
 
 // The series that stands in for the pow near x = 0 and the pow beyond it
@@ -154,7 +154,7 @@ TEST(PhysicsTerms, densityDiffusionMovesTowardsTheNeighbour)
 // water (gamma 7) and air (gamma 1.4), in double and in float (the
 // reference through log1p and expm1: pow(1 + x, a) - 1 loses the digits
 // that rounding 1 + x drops, 4e-5 of the result in float at x = 0.01).
-TEST(PhysicsTerms, hydrostaticDensityDifferenceFollowsTaitAcrossTheSeriesSwitch)
+TEST(PhysicsTerms, hydrostaticDensityFollowsTaitAcrossTheSeriesSwitch)
 {
     for (const double gamma : {7.0, 1.4})
     {
@@ -163,9 +163,9 @@ TEST(PhysicsTerms, hydrostaticDensityDifferenceFollowsTaitAcrossTheSeriesSwitch)
             const double rho0 = 1000, B = 2e5, gDotR = x * B / rho0;
             const double exact = rho0 * std::expm1(std::log1p(x) / gamma);
             const double scale = rho0 * std::abs(x) / gamma;
-            EXPECT_NEAR(hydrostaticDensityDifference(rho0, B, gamma, gDotR), exact, 2e-11 * scale + 1e-300)
+            EXPECT_NEAR(HydrostaticDensity<double>(rho0, B, gamma).difference(gDotR), exact, 2e-11 * scale + 1e-300)
                 << "gamma " << gamma << ", x " << x;
-            EXPECT_NEAR(hydrostaticDensityDifference<float>(float(rho0), float(B), float(gamma), float(gDotR)), exact,
+            EXPECT_NEAR(HydrostaticDensity<float>(float(rho0), float(B), float(gamma)).difference(float(gDotR)), exact,
                         1e-6 * scale + 1e-30)
                 << "float, gamma " << gamma << ", x " << x;
         }

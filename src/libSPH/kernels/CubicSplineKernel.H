@@ -14,17 +14,13 @@ struct CubicSplineKernel
 
     static constexpr Real support = 2;
 
-    SPH_HD static Real alpha(Real h)
-    {
-        constexpr Real pi = Real(3.14159265358979323846);
-        return Dim == 2 ? Real(10) / (Real(7) * pi * h * h) : Real(1) / (pi * h * h * h);
-    }
-
     // alpha_D h^Dim: W and grad W take 1/h once and multiply by its powers
     // (one division a call instead of three: doc/cuda.md, "Pair arithmetic").
     static constexpr Real alphaUnit =
         Dim == 2 ? Real(10) / (Real(7) * Real(3.14159265358979323846)) : Real(1) / Real(3.14159265358979323846);
     SPH_HD static Real inverseLengthPower(Real ih) { return Dim == 2 ? ih * ih : ih * ih * ih; }
+    // alpha_D itself (the normalisation tests check it)
+    SPH_HD static Real alpha(Real h) { return alphaUnit * inverseLengthPower(1 / h); }
 
     SPH_HD static Real W(Real r, Real h)
     {

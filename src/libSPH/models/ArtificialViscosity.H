@@ -25,12 +25,4 @@ SPH_HD inline Real artificialViscosityPi(NoDeduce<Real> alpha, NoDeduce<Real> h,
     return -alpha * (ci + cj) * muij / (rhoi + rhoj);
 }
 
-template<class Real>
-SPH_HD inline Real artificialViscosityPi(NoDeduce<Real> alpha, NoDeduce<Real> h, NoDeduce<Real> ci, NoDeduce<Real> cj,
-                                         NoDeduce<Real> rhoi, NoDeduce<Real> rhoj, const VectorT<Real>& vij,
-                                         const VectorT<Real>& rij, NoDeduce<Real> r2)
-{
-    return artificialViscosityPi<Real>(alpha, h, ci, cj, rhoi, rhoj, vij, rij, inverseSquareDistance<Real>(r2, h));
-}
-
 } // namespace sph

@@ -23,14 +23,6 @@ SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> 
     return deltaHc0 * 2 * drho * (-dot(rij, gradW)) * inverse.value * mj / rhoj;
 }
 
-template<class Real>
-SPH_HD inline Real densityDiffusionTerm(NoDeduce<Real> deltaHc0, NoDeduce<Real> drho, NoDeduce<Real> mj,
-                                        NoDeduce<Real> rhoj, const VectorT<Real>& rij, NoDeduce<Real> r2,
-                                        NoDeduce<Real> h, const VectorT<Real>& gradW)
-{
-    return densityDiffusionTerm<Real>(deltaHc0, drho, mj, rhoj, rij, inverseSquareDistance<Real>(r2, h), gradW);
-}
-
 // Hydrostatic density difference rho_j - rho_i (Fourtakas et al. 2019):
 // p_j - p_i = rho0 g . r_ji in a fluid at rest, turned into a density by
 // Tait's equation, rho0 [(1 + x)^(1/gamma) - 1] with x = rho0 g . r_ji / B;
@@ -64,12 +56,5 @@ struct HydrostaticDensity
         return rho0 * std::expm1(a * std::log1p(x));   // pow(1 + x, a) - 1, without rounding 1 + x
     }
 };
-
-template<class Real = double>
-SPH_HD inline Real hydrostaticDensityDifference(NoDeduce<Real> rho0, NoDeduce<Real> B, NoDeduce<Real> gamma,
-                                               NoDeduce<Real> gDotRji)
-{
-    return HydrostaticDensity<Real>(rho0, B, gamma).difference(gDotRji);
-}
 
 } // namespace sph
