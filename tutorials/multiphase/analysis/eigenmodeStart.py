@@ -44,18 +44,6 @@ def phaseDensity(path, phase):
     return float(m.group(1))
 
 
-def domainHeight(path):
-    """The y range (min, max) of the domain block of a sphParticlesDict."""
-    with open(path) as fh:
-        text = fh.read()
-    m = re.search(r"\bdomain\s*\{([^}]*)\}", text, re.S)
-    ends = [re.search(r"\b%s\s*\(\s*([-+0-9.eE]+)\s+([-+0-9.eE]+)" % key, m.group(1)) if m else None
-            for key in ("min", "max")]
-    if not all(ends):
-        raise KeyError("%s: no domain { min (...); max (...); }" % path)
-    return float(ends[0].group(2)), float(ends[1].group(2))
-
-
 def eigenmodeVelocity(x, y, D, lam, rhoLight, rhoHeavy, amplitude=AMPLITUDE, walls=(-0.25, 0.25), points=1001):
     """Velocity (N x 2) of the layer plus its fastest mode at the points
     (x, y), and the mode's growth rate [1/s]; walls: the y of the walls,
@@ -80,25 +68,31 @@ def main():
         print(__doc__)
         return 0 if len(sys.argv) == 2 else 1
     run = sys.argv[1]
-    D = sphFields.entry(os.path.join(run, "system", "runParameters"), "layerThickness")
+    parameters = os.path.join(run, "system", "runParameters")
+    D = sphFields.entry(parameters, "layerThickness")
+    try:
+        amplitude = sphFields.entry(parameters, "amplitude")
+    except KeyError:
+        amplitude = AMPLITUDE
     if not D > 0:
         print("eigenmodeStart: %s has no smooth layer (layerThickness %g): the eigenmode is the layer's"
               % (run, D), file=sys.stderr)
         return 1
     particlesDict = os.path.join(run, "system", "sphParticlesDict")
     lam = sphFields.entry(particlesDict, "lambda")
-    walls = domainHeight(particlesDict)
+    lo, hi = sphFields.domainBox(particlesDict)
+    walls = (lo[1], hi[1])
     props = os.path.join(run, "constant", "phaseProperties")
     rhoLight, rhoHeavy = phaseDensity(props, "light"), phaseDensity(props, "heavy")
     start = os.path.join(run, "0")
     x = sphFields.readField(os.path.join(start, "position"))
     U = sphFields.readField(os.path.join(start, "U")).copy()
     fluid = sphFields.readField(os.path.join(start, "kind")) == 0
-    uv, rate = eigenmodeVelocity(x[fluid, 0], x[fluid, 1], D, lam, rhoLight, rhoHeavy, walls=walls)
+    uv, rate = eigenmodeVelocity(x[fluid, 0], x[fluid, 1], D, lam, rhoLight, rhoHeavy, amplitude, walls=walls)
     U[fluid, 0:2] = uv
     sphFields.writeField(os.path.join(start, "U"), U)
     print("eigenmodeStart: %s: D = %g m, lambda = %g m, densities %g / %g: mode growth rate %.4f 1/s, "
-          "largest |v_y| %.4f m/s, %d fluid particles" % (run, D, lam, rhoLight, rhoHeavy, rate,
+          "amplitude %g m/s, largest |v_y| %.4f m/s, %d fluid particles" % (run, D, lam, rhoLight, rhoHeavy, rate, amplitude,
                                                            np.abs(uv[:, 1]).max(), int(fluid.sum())))
     return 0
 

@@ -52,6 +52,15 @@ DV = 1.0                     # |v2 - v1|
 LO, HI = (-0.5, -0.25), (0.5, 0.25)
 
 
+def runBox(run):
+    """The run's box (Allrun -one-wavelength and -half-height cut it), from
+    its sphParticlesDict; the tutorial's own where a run has none."""
+    try:
+        return sphFields.domainBox(os.path.join(run, "system", "sphParticlesDict"))
+    except (OSError, KeyError):
+        return LO, HI
+
+
 SHORT = 4   # modes of wavelength lambda/SHORT and shorter: the particle-scale ones
 
 
@@ -200,7 +209,8 @@ def main():
         times = sphFields.timeDirs(run)
         x, phase, _ = sphFields.fluidState(run, times[-1][1])
         heavy = sphFields.phaseNames(os.path.join(run, times[-1][1], "phase")).index("heavy")
-        m = interfaceQuality.measures(x, phase, dp, LO, HI, periodicX=HI[0] - LO[0])
+        lo, hi = runBox(run)
+        m = interfaceQuality.measures(x, phase, dp, lo, hi, periodicX=hi[0] - lo[0])
         keep = m.pop("keep")
         m.pop("keepMask")
         yHeavyTop = x[keep & (phase == heavy), 1].max()
@@ -284,8 +294,9 @@ def plot(case, series):
                 t, name = min(sphFields.timeDirs(runs[m]), key=lambda tn: abs(tn[0] - tWant))
                 x, phase, _ = sphFields.fluidState(runs[m], name)
                 ax.set_aspect("equal")
-                ax.set_xlim(LO[0], HI[0])
-                ax.set_ylim(LO[1], HI[1])
+                lo, hi = runBox(runs[m])
+                ax.set_xlim(lo[0], hi[0])
+                ax.set_ylim(lo[1], hi[1])
                 interfaceQuality.drawParticles(fig, ax, x, phase == 1, dp)
                 ax.set_title("%s, t = %g s" % (m, t), fontsize=9)
                 ax.set_xticks([])

@@ -102,6 +102,19 @@ def entry(path, key):
     raise KeyError("%s: no entry '%s'" % (path, key))
 
 
+def domainBox(path):
+    """((x_min, y_min), (x_max, y_max)) of the domain block of a
+    sphParticlesDict (the numbers as written: no macros)."""
+    with open(path) as fh:
+        text = fh.read()
+    m = re.search(r"\bdomain\s*\{([^}]*)\}", text, re.S)
+    ends = [re.search(r"\b%s\s*\(\s*([-+0-9.eE]+)\s+([-+0-9.eE]+)" % key, m.group(1)) if m else None
+            for key in ("min", "max")]
+    if not all(ends):
+        raise KeyError("%s: no domain { min (...); max (...); }" % path)
+    return tuple((float(e.group(1)), float(e.group(2))) for e in ends)
+
+
 def word(path, key, default=None):
     """The word of 'key word;' in a dictionary file, or default when the file
     has no such entry (None: a KeyError)."""

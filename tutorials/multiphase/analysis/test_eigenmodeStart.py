@@ -127,6 +127,29 @@ class Script(unittest.TestCase):
                     self.assertEqual(self.run_script(root).returncode, 0)
                     self.assertEqual(readBytes(path), once)          # idempotent
 
+    def testAmplitudeAndWallsComeFromTheRun(self):
+        # Allrun -amplitude A -half-height H: runParameters' amplitude and
+        # the domain's y range are the script's, not Table 6's defaults
+        with tempfile.TemporaryDirectory() as root:
+            x, U, kind = self.makeRun(root, "binary")
+            with open(os.path.join(root, "system", "runParameters"), "a") as fh:
+                fh.write("amplitude 0.005;\n")
+            path = os.path.join(root, "system", "sphParticlesDict")
+            with open(path) as fh:
+                text = fh.read().replace("-0.25 0)", "-0.125 0)").replace("0.5 0.25 0)", "0.5 0.125 0)")
+            with open(path, "w") as fh:
+                fh.write(text)
+            fluid = (kind == 0) & (np.abs(x[:, 1]) < 0.125)
+            r = self.run_script(root)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("amplitude 0.005 m/s", r.stdout)
+            got = sphFields.readField(os.path.join(root, "0", "U"))
+            uv, _ = es.eigenmodeVelocity(x[fluid, 0], x[fluid, 1], D, LAM, 1000, 2000, 0.005, walls=(-0.125, 0.125))
+            self.assertLess(np.abs(got[fluid, :2] - uv).max(), 1e-12)
+            on = es.eigenmodeVelocity(np.array([-0.5 + LAM / 4]), np.zeros(1), D, LAM, 1000, 2000, 0.005,
+                                      walls=(-0.125, 0.125))[0]
+            self.assertAlmostEqual(on[0, 1], 0.005 * math.sin(-K * LAM / 4), places=9)
+
     def testSheetIsRefused(self):
         with tempfile.TemporaryDirectory() as root:
             self.makeRun(root, "binary")
