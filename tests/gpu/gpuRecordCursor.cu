@@ -2,7 +2,9 @@
 // reads for candidate j and the record the pair body then takes are j's,
 // word for word, for the double and the float records, also where the
 // walk read other candidates' positions between two bodies (the cursor's
-// head belongs to the candidate read last). Exit 77 (skipped) without a GPU.
+// head belongs to the candidate read last); the float records' split
+// positions (hi and lo halves of the head's words) come back whole.
+// Exit 77 (skipped) without a GPU.
 #include "ParticleRates.H"
 #include "gpuTestDevice.cuh"
 
@@ -33,9 +35,9 @@ __global__ void visit(const PackedParticleOf<R>* P, Vector* positions, PackedPar
         return;
     }
     const PackedRecordCursor<R> cursor{P};
-    const Vector skipped = cursor[candidate(k + 1)] + cursor[candidate(k + 2)];
+    const Vector skipped = positionValue(cursor[candidate(k + 1)]) + positionValue(cursor[candidate(k + 2)]);
     const int j = candidate(k);
-    positions[k] = cursor[j];
+    positions[k] = positionValue(cursor[j]);  // the float records' split position, whole again
     records[k] = cursor.record(j);
     // keeps the skipped reads from being optimised away, without changing the result
     if (skipped.x == -1e300)
@@ -48,7 +50,7 @@ template<class R>
 PackedParticleOf<R> recordNumber(int j)
 {
     PackedParticleOf<R> p{};  // no padding (ParticleRates.H): memcmp compares fields only
-    p.x = Vector(0.001 * j, -0.002 * j, 1 + 0.003 * j);
+    p.x = PackedPosition<R>(Vector(0.001 * j, -0.002 * j, 1 + 0.003 * j));
     p.h = R(0.01 + 1e-5 * j);
     p.u = VectorT<R>(R(0.1 * j), R(-0.2 * j), R(0.3 * j));
     p.rho = R(1000 + j);
@@ -100,8 +102,9 @@ int check(const char* name)
     for (int k = 0; k < nVisits; ++k)
     {
         const PackedParticleOf<R>& want = host[candidate(k)];
+        const Vector wantX = positionValue(want.x);
         const bool same = std::memcmp(&gotRecords[k], &want, sizeof want) == 0
-            && std::memcmp(&gotPositions[k], &want.x, sizeof(Vector)) == 0;
+            && std::memcmp(&gotPositions[k], &wantX, sizeof(Vector)) == 0;
         wrong += same ? 0 : 1;
     }
     std::printf("%-6s records of %zu bytes, %d visits: %d not the candidate's own %s\n", name,

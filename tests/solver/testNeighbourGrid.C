@@ -310,3 +310,115 @@ TEST(NeighbourList, walksAsTheCells3DPeriodicXOnly)
 {
     expectListWalksAsCells(3, {{true, false, false}}, 1500, 0.15, 52, 14);
 }
+
+// The float records' positions (SplitPosition.H): whole again to 2^-48 of
+// their size, and the separation of neighbours in float within one unit
+// of the last place of each component of the double difference.
+TEST(SplitPosition, separationIsTheDoubleDifferenceToAnUlp)
+{
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(-3, 3), near(-0.01, 0.01);
+    for (int k = 0; k < 20000; ++k)
+    {
+        const Vector a(u(rng), u(rng), k % 2 ? u(rng) : 0.0);
+        // every tenth pair straddles zero along x
+        const Vector b = a + Vector(k % 10 ? near(rng) : -2 * a.x + near(rng) * 1e-3, near(rng), near(rng));
+        const SplitPosition sa(a), sb(b);
+        for (int c = 0; c < 3; ++c)
+        {
+            EXPECT_NEAR(sa.value()[c], a[c], 4e-15 * std::abs(a[c]));
+            const double exact = a[c] - b[c];
+            const float got = separation(sa, sb)[c];
+            EXPECT_LE(std::abs(double(got) - exact), std::abs(exact) * 1.2e-7 + 1e-30) << "pair " << k << ", axis " << c;
+        }
+    }
+}
+
+namespace
+{
+
+struct SplitPositions
+{
+    const SplitPosition* p;
+    SplitPosition operator[](int j) const { return p[j]; }
+};
+
+// The list walked with split positions visits the pairs the double walk
+// visits (but for a pair within float rounding of the radius), in the same
+// order, with r_ij within an ulp of the double one rounded to float, the
+// periodic images included; through the cells (an overflowing particle)
+// the same.
+void expectSplitWalkAsDouble(int dims, std::array<bool, 3> periodic, int n, double radius, int capacity, unsigned seed)
+{
+    PeriodicBox box;
+    const std::vector<Vector> x = randomParticles(dims, periodic, n, seed, box);
+    std::vector<SplitPosition> split;
+    for (const Vector& xi : x) split.emplace_back(xi);
+    CellList cells;
+    cells.build(x, radius, box, dims);
+    NeighbourGrid listed = cells.view();
+    std::vector<int> entries(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(n), -1);
+    std::vector<int> count(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+    {
+        count[static_cast<std::size_t>(i)] =
+            listed.fillNeighbourList(i, x[static_cast<std::size_t>(i)], x.data(), radius, entries.data(), capacity, n);
+    }
+    listed.list = NeighbourList{entries.data(), count.data(), capacity, n, radius};
+    long pairs = 0, images = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        const std::vector<Visit> want = visits(listed, i, x, radius);
+        std::vector<int> j;
+        std::vector<VectorT<float>> rij;
+        std::vector<float> r2;
+        listed.forEachNeighbour(i, split[static_cast<std::size_t>(i)], SplitPositions{split.data()}, radius,
+                                [&](int jj, const auto& r, auto rr) {
+                                    j.push_back(jj);
+                                    rij.push_back(vectorCast<float>(r));
+                                    r2.push_back(float(rr));
+                                });
+        std::size_t k = 0;
+        for (const Visit& v : want)
+        {
+            if (k < j.size() && j[k] == v.j)
+            {
+                for (int c = 0; c < 3; ++c)
+                {
+                    EXPECT_LE(std::abs(double(rij[k][c]) - v.rij[c]), 1.2e-7 * std::abs(v.rij[c]) + 1e-30);
+                }
+                EXPECT_NEAR(r2[k], v.r2, 4e-7 * v.r2);
+                images += mag(v.rij) < 0.5 * mag(x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(v.j)]);
+                ++k;
+                ++pairs;
+            }
+            else
+            {
+                EXPECT_NEAR(v.r2, radius * radius, 1e-6 * radius * radius) << "a pair well inside the radius missed";
+            }
+        }
+        EXPECT_EQ(k, j.size()) << "particle " << i << ": pairs the double walk does not visit";
+    }
+    EXPECT_GT(pairs, 5L * n);
+    if (box.any())
+    {
+        EXPECT_GT(images, 0);  // pairs across the periodic boundary are exercised
+    }
+}
+
+} // namespace
+
+TEST(NeighbourList, splitPositionsWalkAsDouble2DPeriodicX)
+{
+    expectSplitWalkAsDouble(2, {{true, false, false}}, 600, 0.09, 24, 41);
+}
+
+TEST(NeighbourList, splitPositionsWalkAsDouble3DOpen)
+{
+    expectSplitWalkAsDouble(3, {{false, false, false}}, 1500, 0.15, 52, 42);
+}
+
+TEST(NeighbourList, splitPositionsWalkAsDouble3DPeriodicAll)
+{
+    expectSplitWalkAsDouble(3, {{true, true, true}}, 1500, 0.15, 52, 43);
+}

@@ -6,6 +6,7 @@
 // directions wrapped over whole cells with the image offset applied.
 // (std::array's constexpr members serve device code under nvcc's
 // --expt-relaxed-constexpr, which the CUDA build sets.)
+#include "SplitPosition.H"
 #include "Vector.H"
 
 #include <array>
@@ -118,34 +119,19 @@ struct NeighbourGrid
     // Through the list where it covers i and the radius (same pairs, same
     // order, same arithmetic), else through the cells. i < 0: xi is a point
     // of no particle (the list holds particle i's neighbours: the cells).
-    template<class Positions, class F>
-    SPH_HD void forEachNeighbour(int i, const Vector& xi, const Positions& x, double radius, F&& f) const
+    // Positions of either kind: Vector (rij a Vector, r2 a double) or
+    // SplitPosition (SplitPosition.H: the list gives rij and r2 in float,
+    // the cells in double, to within an ulp of the same float values).
+    template<class Position, class Positions, class F>
+    SPH_HD void forEachNeighbour(int i, const Position& xi, const Positions& x, double radius, F&& f) const
     {
         const double r2max = radius * radius;
         if (list.covers(i, radius))
         {
-            const int count = list.count[i];
-            const bool periodic = box.any();
-            // i's column of the list, stepped through by pointer (the
-            // index k * stride + i cost a 64-bit multiply a candidate)
-            const int* entry = list.entries + i;
-            for (int k = 0; k < count; ++k, entry += list.stride)
-            {
-                const int j = *entry;
-                const Vector& xj = x[j];
-                // Without periodic axes the offset is zero: no image to
-                // find (the same rij, bit for bit, in fewer operations).
-                const Vector d = xi - xj;
-                const Vector rij = periodic ? xi - (xj + box.nearestImageOffset(d)) : d;
-                const double r2 = magSqr(rij);
-                if (r2 < r2max)
-                {
-                    f(j, rij, r2);
-                }
-            }
+            walkList(i, xi, x, r2max, f);
             return;
         }
-        walkCells(i, xi, x, r2max, f);
+        walkCells(i, positionValue(xi), x, r2max, f);
     }
 
     // Fills particle i's row of a list for the given radius through the
@@ -168,6 +154,62 @@ struct NeighbourGrid
 
 private:
     static SPH_HD double square(double v) { return v * v; }
+
+    template<class Positions, class F>
+    SPH_HD void walkList(int i, const Vector& xi, const Positions& x, double r2max, F& f) const
+    {
+        const int count = list.count[i];
+        const bool periodic = box.any();
+        // i's column of the list, stepped through by pointer (the
+        // index k * stride + i cost a 64-bit multiply a candidate)
+        const int* entry = list.entries + i;
+        for (int k = 0; k < count; ++k, entry += list.stride)
+        {
+            const int j = *entry;
+            const Vector& xj = x[j];
+            // Without periodic axes the offset is zero: no image to
+            // find (the same rij, bit for bit, in fewer operations).
+            const Vector d = xi - xj;
+            const Vector rij = periodic ? xi - (xj + box.nearestImageOffset(d)) : d;
+            const double r2 = magSqr(rij);
+            if (r2 < r2max)
+            {
+                f(j, rij, r2);
+            }
+        }
+    }
+
+    // The float records' walk: rij in float from the split positions; a
+    // pair farther apart along a periodic axis than half its period (one
+    // across the boundary, a few in a hundred) takes its image in double.
+    template<class Positions, class F>
+    SPH_HD void walkList(int i, const SplitPosition& xi, const Positions& x, double r2maxD, F& f) const
+    {
+        const int count = list.count[i];
+        const bool periodic = box.any();
+        const float r2max = float(r2maxD);
+        const Vector L = box.length();
+        const VectorT<float> half(box.periodic[0] ? float(0.5 * L.x) : 3e38f, box.periodic[1] ? float(0.5 * L.y) : 3e38f,
+                                  box.periodic[2] ? float(0.5 * L.z) : 3e38f);
+        const int* entry = list.entries + i;
+        for (int k = 0; k < count; ++k, entry += list.stride)
+        {
+            const int j = *entry;
+            const SplitPosition xj = x[j];
+            VectorT<float> rij = separation(xi, xj);
+            if (periodic
+                && (std::fabs(rij.x) > half.x || std::fabs(rij.y) > half.y || std::fabs(rij.z) > half.z))
+            {
+                const Vector xiD = xi.value(), xjD = xj.value();
+                rij = vectorCast<float>(xiD - (xjD + box.nearestImageOffset(xiD - xjD)));
+            }
+            const float r2 = magSqr(rij);
+            if (r2 < r2max)
+            {
+                f(j, rij, r2);
+            }
+        }
+    }
 
     // The distance along axis a from xa to the slab of (unwrapped) cell k:
     // the smallest |x_a - x_j,a| any particle of that cell (or of its
@@ -271,7 +313,7 @@ private:
             {
                 continue;
             }
-            const Vector rij = xi - (x[j] + shift);
+            const Vector rij = xi - (positionValue(x[j]) + shift);
             const double r2 = magSqr(rij);
             if (r2 < r2max)
             {

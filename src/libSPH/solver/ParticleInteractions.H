@@ -76,9 +76,11 @@ SPH_HD void wallStateOf(int i, const NeighbourGrid& grid, const PackedParticle* 
 // dv/dt (without body forces), drho/dt and the time-step sigma of particle i.
 // uViscous: the velocity the viscous term sees (walls: their model's). The
 // pair terms are evaluated in F::Real (double, or float with
-// precision float): positions and r_ij come in double and are converted
-// after the subtraction, so float loses nothing of a position's accuracy;
-// the records hold the other fields in F::Real (ParticleRates.H).
+// precision float): the float records keep their positions split in two
+// floats, so r_ij comes in float from the list walk (in double from the
+// cells, converted here), as accurate as the double difference rounded to
+// float (SplitPosition.H); the records hold the other fields in F::Real
+// (ParticleRates.H).
 template<class F>
 SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedParticleOf<typename F::Real>* P,
                             const Vector* uViscous, const PhaseTable& phases, const RateCoefficients& k,
@@ -110,16 +112,16 @@ SPH_HD void particleRatesOf(int i, const NeighbourGrid& grid, const PackedPartic
 
     const double radius = F::Kernel::support * k.hMax;
     const PackedRecordCursor<R> records{P};
-    grid.forEachNeighbour(i, self.x, records, radius, [&](int j, const Vector& rijD, double r2D) {
+    grid.forEachNeighbour(i, self.x, records, radius, [&](int j, const auto& rijIn, auto r2In) {
         const PackedParticleOf<R> pj = records.record(j);
         const R hij = R(0.5) * (hi + R(pj.h));
-        const R r2 = R(r2D);
+        const R r2 = R(r2In);
         const R r = std::sqrt(r2);
         if (r >= K::support * hij)
         {
             return;
         }
-        const V rij = vectorCast<R>(rijD);
+        const V rij = vectorCast<R>(rijIn);
         const V gradW = K::gradFactor(r, hij) * rij;
         const InverseSquareDistance<R> inverse = inverseSquareDistance<R>(r2, hij);
         const bool jWall = isBoundaryKind(pj.kind);

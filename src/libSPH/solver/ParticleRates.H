@@ -3,6 +3,7 @@
 // structure of arrays (one view struct rather than dozens of arguments).
 #include "DensityDiffusionTerm.H"
 #include "PhaseTable.H"
+#include "SplitPosition.H"
 #include "Vector.H"
 #include "hostDevice.H"
 
@@ -30,15 +31,20 @@ struct RateInputs
 // What the pair loops read of one particle, packed together: the loops
 // read it for every neighbour, and one record is a cache line or two where
 // eleven arrays are eleven (each backend packs RateInputs into these
-// before a pass). The position stays double (r_ij is formed in double, so
-// a float build loses nothing of it); the other fields are R: double, 96
-// bytes, for every pass; float, 64 bytes, for the rates of a float build,
-// whose pair terms convert each field to float anyway (the same values,
-// a third fewer bytes a neighbour gather waits for).
+// before a pass). The position keeps its accuracy: double in the double
+// records; in the float ones split into two floats (SplitPosition.H: r_ij
+// in float arithmetic, as accurate as the double difference rounded to
+// float). The other fields are R: double, 96 bytes, for every pass;
+// float, 64 bytes, for the rates of a float build, whose pair terms
+// convert each field to float anyway (the same values, a third fewer bytes
+// a neighbour gather waits for).
+template<class R>
+using PackedPosition = std::conditional_t<std::is_same_v<R, float>, SplitPosition, Vector>;
+
 template<class R>
 struct alignas(16) PackedParticleOf
 {
-    Vector x;
+    PackedPosition<R> x;
     R h;
     VectorT<R> u;
     R rho;
@@ -55,7 +61,7 @@ static_assert(sizeof(PackedParticleOf<double>) == 96 && sizeof(PackedParticleOf<
 template<class R = double>
 SPH_HD inline PackedParticleOf<R> packParticle(const RateInputs& in, int i)
 {
-    return {in.x[i],
+    return {PackedPosition<R>(in.x[i]),
             R(in.h[i]),
             vectorCast<R>(in.u[i]),
             R(in.rho[i]),
@@ -94,7 +100,7 @@ template<class R = double>
 struct PackedPositions
 {
     const PackedParticleOf<R>* p;
-    SPH_HD const Vector& operator[](int j) const { return p[j].x; }
+    SPH_HD const PackedPosition<R>& operator[](int j) const { return p[j].x; }
 };
 template<class R>
 PackedPositions(const PackedParticleOf<R>*) -> PackedPositions<R>;
@@ -120,7 +126,7 @@ struct PackedRecordCursor
     mutable double2 head[headWords];
 #endif
 
-    SPH_HD Vector operator[](int j) const
+    SPH_HD PackedPosition<R> operator[](int j) const
     {
 #ifdef __CUDA_ARCH__
         const double2* from = reinterpret_cast<const double2*>(p + j);
@@ -128,7 +134,20 @@ struct PackedRecordCursor
         {
             head[k] = __ldg(from + k);
         }
-        return Vector(head[0].x, head[0].y, head[1].x);
+        if constexpr (std::is_same_v<R, float>)
+        {
+            // hi.x hi.y | hi.z lo.x | lo.y lo.z: the words' low halves first
+            const auto lowHalf = [](double w) { return __int_as_float(__double2loint(w)); };
+            const auto highHalf = [](double w) { return __int_as_float(__double2hiint(w)); };
+            SplitPosition x;
+            x.hi = VectorT<float>(lowHalf(head[0].x), highHalf(head[0].x), lowHalf(head[0].y));
+            x.lo = VectorT<float>(highHalf(head[0].y), lowHalf(head[1].x), highHalf(head[1].x));
+            return x;
+        }
+        else
+        {
+            return Vector(head[0].x, head[0].y, head[1].x);
+        }
 #else
         return p[j].x;
 #endif
