@@ -26,8 +26,10 @@
     - interface quality at the last time (../analysis/interfaceQuality.py)
       and the mixing-layer width (heavy particles' highest minus light
       particles' lowest, isolated ones left out);
-    - the cost (steps, wall time, time per step).
-Writes validation.csv, growth.csv and, unless --no-plot, growth.png and
+    - the cost (steps, wall time, time per step);
+    - the rate over fixed intervals (WINDOWS, windowRates.csv), the linear
+      rate of a start from the layer's eigenmode, which grows from t = 0.
+Writes validation.csv, growth.csv, layerRates.csv, windowRates.csv and, unless --no-plot, growth.png and
 particles_dp<mm>_t<T>.png (standard beside multiphase).
 
 Usage: kelvinHelmholtz.py [--no-plot] [--check] caseDir runDir...
@@ -174,6 +176,23 @@ def fitGrowth(t, a):
     return float(sigma), (float(t[idx[0]]), float(t[idx[-1]]))
 
 
+# Fixed intervals for the linear rate where the eightfold fit window does
+# not apply (a mode started from the layer's eigenmode grows from t = 0,
+# and a thin layer stays linear for a few tens of milliseconds only:
+# doc/validation.md): windowRates.csv.
+WINDOWS = ((0, 0.02), (0, 0.03), (0.02, 0.04), (0, 0.05), (0, 0.08), (0.05, 0.1), (0.1, 0.2))
+
+
+def windowRate(t, a, t0, t1, minSamples=5):
+    """The log-slope rate of a over [t0, t1] (least squares of log a), or
+    nan where the series has fewer than minSamples samples there or does
+    not cover the interval's end."""
+    inside = (t >= t0 - 1e-9) & (t <= t1 + 1e-9) & (a > 0)
+    if inside.sum() < minSamples or t.max() < t1 - 1e-3 * (t1 - t0):
+        return float("nan")
+    return float(np.polyfit(t[inside], np.log(a[inside]), 1)[0])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--no-plot", action="store_true")
@@ -182,7 +201,7 @@ def main():
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
 
-    rows, growthRows, layerRows, series, failures = [], [], [], {}, []
+    rows, growthRows, layerRows, windowRows, series, failures = [], [], [], [], {}, []
     for run in args.runs:
         name = os.path.basename(run.rstrip("/"))
         model = name.split("_dp")[0]
@@ -195,6 +214,12 @@ def main():
         t, a, short = modeSeries(run)
         caughtUp = np.flatnonzero(short >= 0.5 * a)
         sigma, window = fitGrowth(t, a)
+        for t0, t1 in WINDOWS:
+            rate = windowRate(t, a, t0, t1)
+            if rate == rate:
+                windowRows.append({"run": name, "from": t0, "to": t1, "rate": "%.3f" % rate,
+                                   "onset": "%.4f" % (2 * math.pi / rate) if rate > 0 else "",
+                                   "onsetError": "%.4f" % (2 * math.pi / rate / tauEq28 - 1) if rate > 0 else ""})
         layers = layerSeries(run, dp)
         series[run] = (dp, model, t, a, sigma, window, layers, short)
         for ti, ai, si in zip(t, a, short):
@@ -240,6 +265,8 @@ def main():
 
     sphFields.writeCsv(os.path.join(args.case, "growth.csv"), ["run", "t", "vyModeAmplitude", "shortModesMax"],
                        growthRows)
+    sphFields.writeCsv(os.path.join(args.case, "windowRates.csv"), ["run", "from", "to", "rate", "onset", "onsetError"],
+                       windowRows)
     sphFields.writeCsv(os.path.join(args.case, "layerRates.csv"),
                        ["run", "t", "vorticityThickness", "brokenLineRate", "profileRate"], layerRows)
     return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
