@@ -4,8 +4,7 @@
 // term and the time step's sigma each divide by. A pair loop forms it once
 // and hands it to all three (three divisions a pair become one; a float
 // division is five instructions on the GPU, doc/cuda.md "Pair
-// arithmetic"); its own type keeps the overloads that take it apart from
-// those that take r^2.
+// arithmetic"); its own type keeps it from being passed where r^2 is meant.
 #include "hostDevice.H"
 
 namespace sph

@@ -36,6 +36,11 @@ struct PeriodicBox
         }
         return s;
     }
+    // x_i - x_j the short way round (both list walks' image, in double).
+    SPH_HD Vector imageSeparation(const Vector& xi, const Vector& xj) const
+    {
+        return xi - (xj + nearestImageOffset(xi - xj));
+    }
     // Brings a position back into [min, max) along the periodic axes.
     SPH_HD Vector wrap(Vector x) const
     {
@@ -169,8 +174,7 @@ private:
             const Vector& xj = x[j];
             // Without periodic axes the offset is zero: no image to
             // find (the same rij, bit for bit, in fewer operations).
-            const Vector d = xi - xj;
-            const Vector rij = periodic ? xi - (xj + box.nearestImageOffset(d)) : d;
+            const Vector rij = periodic ? box.imageSeparation(xi, xj) : xi - xj;
             const double r2 = magSqr(rij);
             if (r2 < r2max)
             {
@@ -200,8 +204,7 @@ private:
             if (periodic
                 && (std::fabs(rij.x) > half.x || std::fabs(rij.y) > half.y || std::fabs(rij.z) > half.z))
             {
-                const Vector xiD = xi.value(), xjD = xj.value();
-                rij = vectorCast<float>(xiD - (xjD + box.nearestImageOffset(xiD - xjD)));
+                rij = vectorCast<float>(box.imageSeparation(xi.value(), xj.value()));
             }
             const float r2 = magSqr(rij);
             if (r2 < r2max)
