@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,9 +25,11 @@ struct TempCase : ::testing::Test
     fs::path dir;
     void SetUp() override
     {
-        dir = fs::temp_directory_path()
-            / ("sphFieldIO_" + std::to_string(::getpid()) + "_"
-               + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        // A parameterised test's name holds a '/' ("givesFileLineAndField/noHeader"):
+        // kept, it would make a nested folder whose parent TearDown leaves behind.
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(name.begin(), name.end(), '/', '_');
+        dir = fs::temp_directory_path() / ("sphFieldIO_" + std::to_string(::getpid()) + "_" + name);
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
