@@ -21,7 +21,7 @@ import sphFields  # noqa: E402
 
 
 def nearInterface(run, time, halfWidth):
-    """(x, y, heavy, p) of the fluid particles with |y| < halfWidth."""
+    """(x, y, phase index, p) of the fluid particles with |y| < halfWidth."""
     d = os.path.join(run, time)
     if not os.path.isdir(d):
         raise SystemExit("interfaceSnapshots: %s has no time directory %s" % (run, time))
@@ -30,7 +30,7 @@ def nearInterface(run, time, halfWidth):
     phase = sphFields.readField(os.path.join(d, "phase"))
     p = sphFields.readField(os.path.join(d, "p"))
     keep = (kind == 0) & (np.abs(x[:, 1]) < halfWidth)
-    return x[keep, 0], x[keep, 1], phase[keep] == phase[kind == 0].max(), p[keep]
+    return x[keep, 0], x[keep, 1], phase[keep], p[keep]
 
 
 def main():
@@ -53,12 +53,12 @@ def main():
     for j, run in enumerate(args.runs):
         name = os.path.basename(os.path.normpath(run))
         for i, t in enumerate(times):
-            x, y, heavy, p = nearInterface(run, t, args.half_width)
+            x, y, phase, p = nearInterface(run, t, args.half_width)
             a, b = axes[i, 2 * j], axes[i, 2 * j + 1]
-            a.scatter(x, 1e3 * y, c=np.where(heavy, "tab:red", "tab:blue"), s=1.6, linewidths=0)
+            a.scatter(x, 1e3 * y, c=plt.cm.tab10(phase % 10), s=1.6, linewidths=0)
             b.scatter(x, 1e3 * y, c=p, s=1.6, linewidths=0, cmap="RdBu_r",
                       vmin=-args.p_range, vmax=args.p_range)
-            a.set_title("%s, t = %s s: phase" % (name, t), fontsize=6)
+            a.set_title("%s, t = %s s: phase (0 blue, 1 orange, ...)" % (name, t), fontsize=6)
             b.set_title("p, -%g (blue) to %g Pa (red)" % (args.p_range, args.p_range), fontsize=6)
             a.set_ylabel("y [mm]", fontsize=7)
     for a in axes.flat:

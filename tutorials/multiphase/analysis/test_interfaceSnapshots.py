@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checks interfaceSnapshots.py on a hand-written run: it picks the fluid
-particles near y = 0, tells the heavier phase, writes the PNG, and a time
+particles near y = 0 with their phase and pressure, writes the PNG, and a time
 the run lacks is an error naming it (CTest: analysis_test_interfaceSnapshots)."""
 
 import os
@@ -40,9 +40,9 @@ class InterfaceSnapshots(unittest.TestCase):
         self.tmp.cleanup()
 
     def testKeepsFluidNearTheLine(self):
-        x, y, heavy, p = interfaceSnapshots.nearInterface(self.run, "0.01", 0.006)
+        x, y, phase, p = interfaceSnapshots.nearInterface(self.run, "0.01", 0.006)
         np.testing.assert_allclose(y, [0.001, -0.002])
-        self.assertEqual(list(heavy), [False, True])
+        self.assertEqual(list(phase), [0, 1])
         np.testing.assert_allclose(p, [10.0, -20.0])
 
     def testWritesThePicture(self):
