@@ -30,3 +30,7 @@ foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteSta
     add_test(NAME analysis_${name} COMMAND /usr/bin/python3 -B ${PROJECT_SOURCE_DIR}/tutorials/${script})
     set_tests_properties(analysis_${name} PROPERTIES LABELS analysis TIMEOUT 120)
 endforeach()
+
+# The helpers that carry runs to the GPU host and back: a synthetic run.
+add_test(NAME benchmarks_continueRuns COMMAND ${PROJECT_SOURCE_DIR}/benchmarks/test_continueRuns)
+set_tests_properties(benchmarks_continueRuns PROPERTIES LABELS analysis TIMEOUT 60)
