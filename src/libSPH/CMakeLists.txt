@@ -47,5 +47,22 @@ target_include_directories(SPH PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects)
 target_link_libraries(SPH PUBLIC OpenMP::OpenMP_CXX)
 target_compile_definitions(SPH PUBLIC SPH_VERSION="${PROJECT_VERSION}")
+# SPH_ONLY_VARIANT=dim,kernel,index: the particle loops of that one
+# combination alone (InteractionFeatures.H, isCompiledCombination), to time
+# what the full list costs a run (benchmarks/variantCost); empty: all.
+set(SPH_ONLY_VARIANT "" CACHE STRING "Compile the particle loops of one combination only: dim,kernel,index (empty: all)")
+if(SPH_ONLY_VARIANT)
+    string(REPLACE "," ";" onlyVariant "${SPH_ONLY_VARIANT}")
+    list(LENGTH onlyVariant onlyVariantLength)
+    if(NOT onlyVariantLength EQUAL 3)
+        message(FATAL_ERROR "SPH_ONLY_VARIANT must be dim,kernel,index (e.g. 3,0,4), not '${SPH_ONLY_VARIANT}'")
+    endif()
+    list(GET onlyVariant 0 onlyDim)
+    list(GET onlyVariant 1 onlyKernel)
+    list(GET onlyVariant 2 onlyIndex)
+    target_compile_definitions(SPH PRIVATE SPH_ONLY_VARIANT_DIM=${onlyDim} SPH_ONLY_VARIANT_KERNEL=${onlyKernel}
+                                           SPH_ONLY_VARIANT_INDEX=${onlyIndex})
+    message(STATUS "Particle loops of one combination only: dim ${onlyDim}, kernel ${onlyKernel}, index ${onlyIndex}")
+endif()
 add_dependencies(SPH sphGitCommit)
 target_include_directories(SPH PRIVATE ${SPH_GENERATED_DIR})

@@ -67,6 +67,21 @@ using FeaturesAt = Features<Dim, K, static_cast<ViscosityChoice>((I % 60) / 12),
                             static_cast<DiffusionChoice>((I / 2) % 3), static_cast<BoundaryChoice>(I % 2),
                             static_cast<PrecisionChoice>(I / 60)>;
 
+// A build of one combination alone (cmake -DSPH_ONLY_VARIANT=dim,kernel,index,
+// the kernel as its KernelChoice number, the index as FeaturesAt's;
+// benchmarks/variantCost): the loops of every other combination are not
+// compiled, so that a run of that combination can be timed against the
+// same run of the full build, which carries the whole list.
+template<int Dim, KernelChoice K, std::size_t I>
+constexpr bool isCompiledCombination()
+{
+#ifdef SPH_ONLY_VARIANT_INDEX
+    return Dim == SPH_ONLY_VARIANT_DIM && static_cast<int>(K) == SPH_ONLY_VARIANT_KERNEL && I == SPH_ONLY_VARIANT_INDEX;
+#else
+    return true;
+#endif
+}
+
 // Names as the dictionaries spell them (also used in the log).
 const char* kernelName(KernelChoice k);
 const char* viscosityName(ViscosityChoice v);

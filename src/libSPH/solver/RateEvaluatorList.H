@@ -29,7 +29,10 @@ template<int Dim, KernelChoice K, std::size_t I>
 void addEvaluator(std::vector<EvaluatorEntry>& list)
 {
     using F = FeaturesAt<Dim, K, I>;
-    list.push_back({featureKeyOf<F>(), &makeEvaluatorFor<F>});
+    if constexpr (isCompiledCombination<Dim, K, I>())
+    {
+        list.push_back({featureKeyOf<F>(), &makeEvaluatorFor<F>});
+    }
 }
 
 template<int Dim, KernelChoice K, std::size_t... I>

@@ -227,10 +227,20 @@ std::unique_ptr<CudaEvaluator> makeCudaEvaluatorFor()
     return std::make_unique<CudaEvaluatorImpl<F>>();
 }
 
+template<int Dim, KernelChoice K, std::size_t I>
+void addCudaEvaluator(std::vector<CudaEvaluatorEntry>& list)
+{
+    using F = FeaturesAt<Dim, K, I>;
+    if constexpr (isCompiledCombination<Dim, K, I>())
+    {
+        list.push_back({featureKeyOf<F>(), &makeCudaEvaluatorFor<F>});
+    }
+}
+
 template<int Dim, KernelChoice K, std::size_t... I>
 void addCudaEvaluators(std::vector<CudaEvaluatorEntry>& list, std::index_sequence<I...>)
 {
-    (list.push_back({featureKeyOf<FeaturesAt<Dim, K, I>>(), &makeCudaEvaluatorFor<FeaturesAt<Dim, K, I>>}), ...);
+    (addCudaEvaluator<Dim, K, I>(list), ...);
 }
 
 } // namespace sph
