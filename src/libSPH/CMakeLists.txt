@@ -60,6 +60,11 @@ if(SPH_ONLY_VARIANT)
     list(GET onlyVariant 0 onlyDim)
     list(GET onlyVariant 1 onlyKernel)
     list(GET onlyVariant 2 onlyIndex)
+    # the ranges of InteractionFeatures.H: a combination outside them would compile no loop at all
+    if(NOT onlyDim MATCHES "^[23]$" OR NOT onlyKernel MATCHES "^[012]$" OR NOT onlyIndex MATCHES "^[0-9]+$"
+       OR onlyIndex GREATER 119)
+        message(FATAL_ERROR "SPH_ONLY_VARIANT '${SPH_ONLY_VARIANT}': dim 2 or 3, kernel 0-2, index 0-119")
+    endif()
     target_compile_definitions(SPH PRIVATE SPH_ONLY_VARIANT_DIM=${onlyDim} SPH_ONLY_VARIANT_KERNEL=${onlyKernel}
                                            SPH_ONLY_VARIANT_INDEX=${onlyIndex})
     message(STATUS "Particle loops of one combination only: dim ${onlyDim}, kernel ${onlyKernel}, index ${onlyIndex}")

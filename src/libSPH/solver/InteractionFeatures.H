@@ -72,6 +72,10 @@ using FeaturesAt = Features<Dim, K, static_cast<ViscosityChoice>((I % 60) / 12),
 // benchmarks/variantCost): the loops of every other combination are not
 // compiled, so that a run of that combination can be timed against the
 // same run of the full build, which carries the whole list.
+#ifdef SPH_ONLY_VARIANT_INDEX
+static_assert(SPH_ONLY_VARIANT_INDEX >= 0 && SPH_ONLY_VARIANT_INDEX < nCombinationsPerKernel,
+              "SPH_ONLY_VARIANT: the index counts the combinations of one dimension and kernel");
+#endif
 template<int Dim, KernelChoice K, std::size_t I>
 constexpr bool isCompiledCombination()
 {
