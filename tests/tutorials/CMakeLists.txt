@@ -24,7 +24,7 @@ foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteSta
                openBoundaries/oilWaterPipe/test_makeCase.py multiphase/analysis/test_rayleighTaylor.py
                multiphase/analysis/test_shearLayerTheory.py multiphase/analysis/test_interfaceQuality.py
                multiphase/analysis/test_eigenmodeStart.py multiphase/analysis/test_kelvinHelmholtz.py
-               multiphase/analysis/test_interfaceSnapshots.py
+               multiphase/analysis/test_interfaceSnapshots.py multiphase/rayleighTaylor/test_makeInterFoam.py
                openBoundaries/analysis/test_oilWaterPipe.py)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME analysis_${name} COMMAND /usr/bin/python3 -B ${PROJECT_SOURCE_DIR}/tutorials/${script})
