@@ -22,11 +22,18 @@
       the other phase (every neighbour within 2 dp of the other phase), the
       interface length (unlike pairs closer than 1.5 dp, times dp/3: 3 such
       pairs per dp of a straight lattice interface), the mixing-layer width;
-    - the cost: steps, wall time, time per step and particle-steps per second.
+    - the cost: steps, wall time, time per step and particle-steps per second;
+    - with --reference DIR (repeatable): the tips of interFoam twins of the
+      tank (../rayleighTaylor/makeInterFoam.py, Allrun -interFoam) drawn
+      beside the runs, in tips.csv, and in each run's row (the twin named
+      interFoam_<label> for the run <model>_<label>): the twin's speeds
+      over the same 1.5-3 s, the run's against them, its tips at the run's
+      end time.
 Writes validation.csv (one row per run), tips.csv (tips against time) and,
 unless --no-plot, tips.png, growth.png and particles_<res>_t<T>.png.
 
-Usage: rayleighTaylor.py [--no-plot] [--check] [--linear-only] [--pictures-only] caseDir runDir...
+Usage: rayleighTaylor.py [--no-plot] [--check] [--linear-only] [--pictures-only]
+                         [--reference interFoamDir]... caseDir runDir...
 --check exits 1 unless every run ended, the spike fell and the bubble rose."""
 import argparse
 import math
@@ -37,6 +44,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import interFoamTips  # noqa: E402
 import interfaceQuality  # noqa: E402
 import sphFields  # noqa: E402
 
@@ -70,6 +78,49 @@ def tankTheory(t, A, At, nu, mode, sideWalls=True, terms=400):
         n = viscousRate(At, m * math.pi, nu)
         b += A * P * P * n * np.sinh(n * t)
     return b
+
+
+def tipSpeeds(ts, yBubble, ySpike):
+    """(bubble, spike) speeds: the slopes of the tips over 1.5-3 s (the
+    nonlinear stage, before the roll-ups reach the walls), or None with
+    fewer than three times there."""
+    ts = np.asarray(ts)
+    win = (ts >= 1.5) & (ts <= 3.0)
+    if win.sum() < 3:
+        return None
+    return (np.polyfit(ts[win], np.asarray(yBubble)[win], 1)[0],
+            -np.polyfit(ts[win], np.asarray(ySpike)[win], 1)[0])
+
+
+def readReferences(dirs):
+    """{twin's folder name: (label, t, ySpike, yBubble, speeds)} of the
+    interFoam twins."""
+    refs = {}
+    for d in dirs:
+        ts, spikes, bubbles = interFoamTips.tipSeries(d)
+        refs[os.path.basename(d.rstrip("/"))] = (interFoamTips.label(d), ts, spikes, bubbles,
+                                                 tipSpeeds(ts, bubbles, spikes))
+    return refs
+
+
+def referenceColumns(run, endTime, speeds, refs):
+    """The columns of a run's row against its twin (interFoam_<label> for
+    the run <model>_<label>), none without one."""
+    name = os.path.basename(run.rstrip("/"))
+    twin = "interFoam_" + name.split("_", 1)[1] if "_" in name else None
+    if twin not in refs:
+        return {}
+    label, ts, spikes, bubbles, twinSpeeds = refs[twin]
+    cols = {"interFoam": twin,
+            "ySpikeInterFoam": "%.4f" % np.interp(endTime, ts, spikes),
+            "yBubbleInterFoam": "%.4f" % np.interp(endTime, ts, bubbles)}
+    if twinSpeeds is not None:
+        cols["bubbleSpeedInterFoam"] = "%.4f" % twinSpeeds[0]
+        cols["spikeSpeedInterFoam"] = "%.4f" % twinSpeeds[1]
+        if speeds is not None:
+            cols["bubbleSpeedVsInterFoam"] = "%+.1f%%" % (100 * (speeds[0] / twinSpeeds[0] - 1))
+            cols["spikeSpeedVsInterFoam"] = "%+.1f%%" % (100 * (speeds[1] / twinSpeeds[1] - 1))
+    return cols
 
 
 def interfaceMeasures(x, phase, dp, heavy):
@@ -229,9 +280,17 @@ def main():
     ap.add_argument("--linear-only", action="store_true",
                     help="the linear growth only, from each run's postProcessing/interface and log (no particle "
                          "fields needed: runs brought back from another host)")
+    ap.add_argument("--reference", action="append", default=[], metavar="INTERFOAM_DIR",
+                    help="an interFoam twin of the tank (makeInterFoam.py): its tips beside the runs'")
     ap.add_argument("case")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
+    try:
+        refs = readReferences(args.reference)
+    except (OSError, ValueError) as e:
+        print("rayleighTaylor.py: reference: %s" % e, file=sys.stderr)
+        return 1
+    plotter = None if args.no_plot else (lambda case, series: plot(case, series, refs))
 
     if args.linear_only:
         return linearOnly(args.case, args.runs, None if args.no_plot else plotGrowth)
@@ -240,7 +299,7 @@ def main():
         particlePictures(args.case, {run: runInfo(run)[:3] for run in args.runs})
         return 0
     if args.plots_from:
-        return replot(args.case, args.runs, args.plots_from)
+        return replot(args.case, args.runs, args.plots_from, refs)
     rows, tipRows, series, failures = [], [], {}, []
     for run in args.runs:
         dp, A, model, mode, hByDp = runInfo(run)
@@ -276,13 +335,11 @@ def main():
         # Goncharov 2002, 2-D: V = sqrt(2 A g / ((1 +- A) 3 k)) for bubble (+) and spike (-)
         row["bubbleSpeedTheory"] = "%.4f" % math.sqrt(2 * At * G / ((1 + At) * 3 * K))
         row["spikeSpeedTheory"] = "%.4f" % math.sqrt(2 * At * G / ((1 - At) * 3 * K))
-        ts_ = np.array(ts)
-        win = (ts_ >= 1.5) & (ts_ <= 3.0)
-        if A >= 0.05 and win.sum() >= 3:
-            yb = np.array([m["yBubble"] for m in tips])[win]
-            ys = np.array([m["ySpike"] for m in tips])[win]
-            row["bubbleSpeed"] = "%.4f" % np.polyfit(ts_[win], yb, 1)[0]
-            row["spikeSpeed"] = "%.4f" % -np.polyfit(ts_[win], ys, 1)[0]
+        speeds = tipSpeeds(ts, [m["yBubble"] for m in tips], [m["ySpike"] for m in tips])
+        if A >= 0.05:
+            if speeds is not None:
+                row["bubbleSpeed"], row["spikeSpeed"] = "%.4f" % speeds[0], "%.4f" % speeds[1]
+            row.update(referenceColumns(run, ts[-1], speeds, refs))
         if A < 0.05:
             row.update(growthColumns(run, log, series[run][6], np.array(ts), np.array(amps)))
         rows.append(row)
@@ -292,11 +349,14 @@ def main():
             if not (tips[-1]["ySpike"] < tips[0]["ySpike"] - 0.05 and tips[-1]["yBubble"] > tips[0]["yBubble"] + 0.05):
                 failures.append("%s: the spike did not fall or the bubble did not rise by 0.05 m" % run)
 
+    for twin, (_, rts, spikes, bubbles, _) in refs.items():
+        tipRows += [{"run": twin, "t": t, "ySpike": "%.5f" % s, "yBubble": "%.5f" % b}
+                    for t, s, b in zip(rts, spikes, bubbles)]
     sphFields.writeCsv(os.path.join(args.case, "tips.csv"), list(tipRows[0].keys()), tipRows)
-    return sphFields.finish(args.case, rows, series, failures, None if args.no_plot else plot)
+    return sphFields.finish(args.case, rows, series, failures, plotter)
 
 
-def replot(case, runs, tipsCsv):
+def replot(case, runs, tipsCsv, refs):
     """The plots from a tips.csv and the runs' pictured time directories."""
     import csv
     with open(tipsCsv) as fh:
@@ -309,11 +369,11 @@ def replot(case, runs, tipsCsv):
         tips = [{"yBubble": float(r["yBubble"]), "ySpike": float(r["ySpike"])} for r in mine]
         amps = np.array([float(r["modeAmplitude"]) for r in mine])
         series[run] = (dp, A, model, ts, tips, amps, vyModeSeries(run, mode))
-    plot(case, series)
+    plot(case, series, refs)
     return 0
 
 
-def plot(case, series):
+def plot(case, series, refs=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -326,6 +386,10 @@ def plot(case, series):
         lab = "%s dp %.3g mm" % (model, dp * 1e3)
         ax.plot(ts, [m["yBubble"] for m in tips], style, label=lab + " bubble")
         ax.plot(ts, [m["ySpike"] for m in tips], style, label=lab + " spike")
+    for k, (label, rts, spikes, bubbles, _) in enumerate((refs or {}).values()):
+        style = dict(color="k", lw=1.2, ls=("-", "--", ":", "-.")[k % 4])
+        ax.plot(rts, bubbles, label=label + " bubble / spike", **style)
+        ax.plot(rts, spikes, **style)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("tip height y [m]")
     ax.set_title("Rayleigh-Taylor: bubble and spike tips")

@@ -2,10 +2,12 @@
 """Checks the Rayleigh-Taylor analysis's linear-growth parts on synthetic
 data: the tank's linear theory for a cos and a sin start, the projection of
 v_y on the run's mode, the sinh fit, and the run's parameters as read from
-its dictionaries, and the pictures made from particles brought back from
-another host (CTest: analysis_test_rayleighTaylor)."""
+its dictionaries, the pictures made from particles brought back from
+another host, and the tips of an interFoam twin beside a run's
+(CTest: analysis_test_rayleighTaylor)."""
 
 import math
+import subprocess
 import os
 import sys
 import tempfile
@@ -101,6 +103,43 @@ class ModeAndFit(unittest.TestCase):
         self.assertTrue(math.isnan(n))
 
 
+class InterFoamTwin(unittest.TestCase):
+    def test_speedsAreTheSlopesOverTheNonlinearStage(self):
+        t = np.arange(0, 5.01, 0.25)
+        bubble, spike = 1.0 + 0.16 * t + 0.3 * (t > 3) * (t - 3) ** 2, 1.0 - 0.2 * t
+        b, s = rt.tipSpeeds(t, bubble, spike)   # 1.5-3 s only: the curve after 3 s is left out
+        self.assertAlmostEqual(b, 0.16)
+        self.assertAlmostEqual(s, 0.2)
+        self.assertIsNone(rt.tipSpeeds([0, 1, 2], [1, 1, 1], [1, 1, 1]))
+
+    def test_aRunIsComparedWithTheTwinOfItsResolution(self):
+        t = np.arange(0, 5.01, 0.25)
+        refs = {"interFoam_dp10mm": ("interFoam 200 x 400, nu 0.0016", t, 0.85 - 0.15 * t, 1.15 + 0.125 * t,
+                                     (0.125, 0.15))}
+        cols = rt.referenceColumns("runs/standard_dp10mm/", 5.0, (0.1375, 0.12), refs)
+        self.assertEqual(cols["interFoam"], "interFoam_dp10mm")
+        self.assertEqual(cols["bubbleSpeedVsInterFoam"], "+10.0%")
+        self.assertEqual(cols["spikeSpeedVsInterFoam"], "-20.0%")
+        self.assertEqual(float(cols["ySpikeInterFoam"]), 0.1)
+        self.assertEqual(float(cols["yBubbleInterFoam"]), 1.775)
+        # the twin's tips at the run's end time, between its written times
+        self.assertAlmostEqual(float(rt.referenceColumns("runs/multiphase_dp10mm", 2.1, None, refs)["ySpikeInterFoam"]),
+                               0.535)
+        self.assertNotIn("bubbleSpeedVsInterFoam", rt.referenceColumns("runs/multiphase_dp10mm", 5.0, None, refs))
+        # no twin of that resolution: no columns
+        self.assertEqual(rt.referenceColumns("runs/standard_dp5mm", 5.0, (0.1, 0.1), refs), {})
+
+    def test_aMissingTwinIsAMessageNotATraceback(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = subprocess.run([sys.executable, "-B", os.path.join(HERE, "rayleighTaylor.py"), "--no-plot",
+                                "--reference", os.path.join(d, "interFoam_dp10mm"), d, os.path.join(d, "run")],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("rayleighTaylor.py: reference:", r.stderr)
+            self.assertNotIn("Traceback", r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(d, "validation.csv")))
+
+
 class RunParameters(unittest.TestCase):
     def test_sideWallsComeFromTheDomain(self):
         with tempfile.TemporaryDirectory() as root:
@@ -154,7 +193,6 @@ class PicturesOnly(unittest.TestCase):
             import matplotlib  # noqa: F401
         except ImportError:
             self.skipTest("no matplotlib")
-        import subprocess
         with tempfile.TemporaryDirectory() as root:
             runs = []
             for model in ("standard", "multiphase"):

@@ -11,20 +11,29 @@ alpha 0.05, h = 1.3 x 2.94 mm, c0 = 20 m/s), no surface tension. The
 initial alpha.heavy is each cell's covered fraction (8 x 8 samples).
 
     makeInterFoam.py NX NY NU OUT      (then: cd OUT && blockMesh && interFoam)
-    makeInterFoam.py --tips OUT NX NY  (spike and bubble tips per written time)
+    makeInterFoam.py --tips OUT        (spike and bubble tips per written time)
 
 The tips: the lowest cell centre with alpha.heavy > 0.5 (spike) and the
-highest with alpha.heavy < 0.5 (bubble). Not yet an Allrun flag of the
-tutorial, and not yet in its analysis (doc/validation.md says where it
-stands).
+highest with alpha.heavy < 0.5 (bubble), as ../analysis/interFoamTips.py
+reads them (also for ../analysis/rayleighTaylor.py --reference). `Allrun
+-interFoam` makes and runs one twin per SPH resolution, at the viscosity
+of that resolution's artificial viscosity.
 """
 import math
 import os
-import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "twoPhase", "analysis"))
+# beside this tutorial family in the source tree, or under $SPH_PROJECT_DIR in a copy
+for _top in (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."),
+             os.path.join(os.environ.get("SPH_PROJECT_DIR", ""), "tutorials")):
+    if os.path.isfile(os.path.join(_top, "multiphase", "analysis", "interFoamTips.py")):
+        sys.path[:0] = [os.path.join(_top, "twoPhase", "analysis"), os.path.join(_top, "multiphase", "analysis")]
+        break
+else:
+    sys.exit("makeInterFoam.py: tutorials/twoPhase/analysis and tutorials/multiphase/analysis not found beside "
+             "this tutorial nor under $SPH_PROJECT_DIR (source etc/bashrc first)")
 import interFoamSchemes  # noqa: E402  (the schemes of the project's other interFoam twins)
+import interFoamTips  # noqa: E402
 
 L, H, A = 1.0, 2.0, 0.15
 RHO_HEAVY, RHO_LIGHT, G = 1800, 1000, 1.0
@@ -80,20 +89,9 @@ boundary
     write(out, "constant/g", "uniformDimensionedVectorField", "g",
           "dimensions [0 1 -2 0 0 0 0];\nvalue (0 %g 0);\n" % -G)
     write(out, "system/fvSchemes", "dictionary", "fvSchemes", interFoamSchemes.FV_SCHEMES)
-    write(out, "system/fvSolution", "dictionary", "fvSolution", """solvers
-{
-    "alpha.heavy.*" { nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1; MULESCorr yes; nLimiterIter 3;
-                      solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
-    "pcorr.*"   { solver GAMG; smoother DIC; tolerance 1e-5; relTol 0; }
-    p_rgh       { solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.05; }
-    p_rghFinal  { $p_rgh; relTol 0; }
-    "U.*"       { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
-}
-// a closed tank: p_rgh needs a reference
-PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 3; nNonOrthogonalCorrectors 0;
-         pRefCell 0; pRefValue 0; }
-relaxationFactors { equations { ".*" 1; } }
-""")
+    # a closed tank: p_rgh needs a reference
+    write(out, "system/fvSolution", "dictionary", "fvSolution",
+          interFoamSchemes.fvSolution("alpha.heavy", "GAMG", closed=True))
     write(out, "system/controlDict", "dictionary", "controlDict", """application interFoam;
 startFrom latestTime; startTime 0; stopAt endTime; endTime 5; deltaT 1e-3;
 writeControl adjustableRunTime; writeInterval 0.25; purgeWrite 0; writeFormat ascii; writePrecision 6;
@@ -103,27 +101,16 @@ adjustTimeStep yes; maxCo 0.5; maxAlphaCo 0.5; maxDeltaT 0.01;
     print("makeInterFoam.py: %s: %d x %d cells, nu %g m^2/s, to t = 5 s" % (out, nx, ny, nu))
 
 
-def tips(case, nx, ny):
-    dy = H / ny
-    times = sorted((d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)), key=float)
-    print("t [s]  spike [m]  bubble [m]")
-    for t in times:
-        path = os.path.join(case, t, "alpha.heavy")
-        if not os.path.exists(path):
-            continue
-        m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s+\d+\s*\((.*?)\)\s*;", open(path).read(), re.S)
-        if not m:
-            continue
-        values = [float(v) for v in m.group(1).split()]
-        rows = [values[j * nx:(j + 1) * nx] for j in range(ny)]
-        heavyRows = [j for j, r in enumerate(rows) if max(r) > 0.5]
-        lightRows = [j for j, r in enumerate(rows) if min(r) < 0.5]
-        print("%s  %.4f  %.4f" % (t, (min(heavyRows) + 0.5) * dy, (max(lightRows) + 0.5) * dy))
-
-
 def main(argv):
-    if len(argv) == 4 and argv[0] == "--tips":
-        tips(argv[1], int(argv[2]), int(argv[3]))
+    if len(argv) == 2 and argv[0] == "--tips":
+        try:
+            ts, spikes, bubbles = interFoamTips.tipSeries(argv[1])
+        except (OSError, ValueError) as e:
+            print("makeInterFoam.py: %s" % e, file=sys.stderr)
+            return 1
+        print("t [s]  spike [m]  bubble [m]")
+        for t, s, b in zip(ts, spikes, bubbles):
+            print("%g  %.4f  %.4f" % (t, s, b))
         return 0
     if len(argv) != 4:
         print(__doc__, file=sys.stderr)

@@ -43,17 +43,27 @@ class MakeInterFoamTest(unittest.TestCase):
     def test_tipsAreTheExtremeCellsOfEachPhase(self):
         with tempfile.TemporaryDirectory() as d:
             nx, ny = 2, 4
+            mif.makeCase(nx, ny, 1e-4, d)
             os.makedirs(os.path.join(d, "1.5"))
             # rows from the bottom: light, heavy spike in column 0, light bubble in column 1, heavy
             values = [0, 0, 1, 0, 1, 0, 1, 1]
             with open(os.path.join(d, "1.5", "alpha.heavy"), "w") as f:
                 f.write("internalField nonuniform List<scalar> 8\n(\n%s\n);\n" % "\n".join(str(v) for v in values))
-            out = subprocess.run([sys.executable, os.path.join(here, "makeInterFoam.py"), "--tips", d, "2", "4"],
+            out = subprocess.run([sys.executable, os.path.join(here, "makeInterFoam.py"), "--tips", d],
                                  capture_output=True, text=True, check=True).stdout.split("\n")
+            # t = 0 first: the 0.15 m sine covers under half of a 0.5 m row, so the rows
+            # split at y = 1: the lowest heavy row is above the highest light one
             t, spike, bubble = out[1].split()
+            self.assertEqual((t, float(spike), float(bubble)), ("0", 1.25, 0.75))
+            t, spike, bubble = out[2].split()
             self.assertEqual(t, "1.5")
             self.assertAlmostEqual(float(spike), 0.75)   # row 1 holds the lowest heavy cell
             self.assertAlmostEqual(float(bubble), 1.25)  # row 2 holds the highest light cell
+            # a case without a written field, or not a case at all: a message, exit 1
+            r = subprocess.run([sys.executable, os.path.join(here, "makeInterFoam.py"), "--tips",
+                                os.path.join(d, "none")], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("makeInterFoam.py:", r.stderr)
 
     def test_badArgumentsAreRefusedWithoutWriting(self):
         with tempfile.TemporaryDirectory() as d:

@@ -391,38 +391,7 @@ sigma           %s;
     writeOf(out, "constant", "g", "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 %s 0);\n" % g(-par["g"]),
             meta, "uniformDimensionedVectorField")
     writeOf(out, "system", "fvSchemes", interFoamSchemes.FV_SCHEMES, meta)
-    writeOf(out, "system", "fvSolution", """solvers
-{
-    "alpha.water.*"
-    {
-        nAlphaCorr      2;
-        nAlphaSubCycles 1;
-        cAlpha          1;
-        MULESCorr       yes;
-        nLimiterIter    3;
-        solver          smoothSolver;
-        smoother        symGaussSeidel;
-        tolerance       1e-8;
-        relTol          0;
-    }
-    // GAMG: on the full-size pipe (3,100 x 31 cells) PCG took up to 1,000
-    // iterations a solve (5 s a step on one core), GAMG a few.
-    "pcorr.*"   { solver GAMG; smoother DIC; tolerance 1e-5; relTol 0; }
-    p_rgh       { solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.05; }
-    p_rghFinal  { $p_rgh; relTol 0; }
-    "U.*"       { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
-}
-
-PIMPLE
-{
-    momentumPredictor no;
-    nOuterCorrectors 1;
-    nCorrectors     3;
-    nNonOrthogonalCorrectors 0;
-}
-
-relaxationFactors { equations { ".*" 1; } }
-""", meta)
+    writeOf(out, "system", "fvSolution", interFoamSchemes.fvSolution("alpha.water", "GAMG"), meta)
     stations = [0.25 * L, 0.5 * L, 0.75 * L] if L < 1.5 else [0.5, 1.0, 1.5]
     lines = "\n".join("            x%s { type uniform; axis y; start (%s 0 %s); end (%s %s %s); nPoints %d; }"
                       % (g(round(x * 1000)), g(x), g(t / 2), g(x), g(D), g(t / 2), rows + 1) for x in stations)

@@ -166,18 +166,8 @@ drive
 }
 """ % G)
     write(out, "system", "fvSchemes", interFoamSchemes.FV_SCHEMES)  # the pipe twin's
-    write(out, "system", "fvSolution", """solvers
-{
-    "alpha.water.*" { nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1; MULESCorr yes; nLimiterIter 3;
-                      solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
-    "pcorr.*"   { solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0; }
-    p_rgh       { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0.01; }
-    p_rghFinal  { $p_rgh; relTol 0; }
-    "U.*"       { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-7; relTol 0; }
-}
-PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 3; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
-relaxationFactors { equations { ".*" 1; } }
-""")
+    write(out, "system", "fvSolution",
+          interFoamSchemes.fvSolution("alpha.water", "PCG", momentumPredictor=True, closed=True))
     write(out, "system", "controlDict", """application     interFoam;
 startFrom       latestTime;
 startTime       0;
