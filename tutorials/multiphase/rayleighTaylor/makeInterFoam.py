@@ -35,21 +35,10 @@ else:
 import interFoamSchemes  # noqa: E402  (the schemes of the project's other interFoam twins)
 import interFoamTips  # noqa: E402
 
+write = interFoamSchemes.writeFoamFile  # the twins' dictionaries and fields, written atomically
+
 L, H, A = 1.0, 2.0, 0.15
 RHO_HEAVY, RHO_LIGHT, G = 1800, 1000, 1.0
-
-
-def header(cls, location, obj):
-    return 'FoamFile { version 2.0; format ascii; class %s; location "%s"; object %s; }\n' % (cls, location, obj)
-
-
-def write(out, path, cls, obj, body):
-    full = os.path.join(out, path)
-    os.makedirs(os.path.dirname(full), exist_ok=True)
-    tmp = full + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(header(cls, os.path.dirname(path), obj) + body)
-    os.replace(tmp, full)
 
 
 def coveredFraction(i, j, nx, ny, samples=8):
@@ -64,7 +53,7 @@ def coveredFraction(i, j, nx, ny, samples=8):
 
 def makeCase(nx, ny, nu, out):
     t = L / nx
-    write(out, "system/blockMeshDict", "dictionary", "blockMeshDict", """convertToMeters 1;
+    write(out, "system", "blockMeshDict", """convertToMeters 1;
 vertices ( (0 0 0) (%g 0 0) (%g %g 0) (0 %g 0) (0 0 %g) (%g 0 %g) (%g %g %g) (0 %g %g) );
 blocks ( hex (0 1 2 3 4 5 6 7) (%d %d 1) simpleGrading (1 1 1) );
 boundary
@@ -74,25 +63,23 @@ boundary
 );
 """ % (L, L, H, H, t, L, t, L, H, t, H, t, nx, ny))
     alpha = [coveredFraction(i, j, nx, ny) for j in range(ny) for i in range(nx)]
-    write(out, "0/alpha.heavy", "volScalarField", "alpha.heavy",
+    write(out, "0", "alpha.heavy",
           "dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform List<scalar> %d\n(\n%s\n);\n"
           "boundaryField { walls { type zeroGradient; } frontAndBack { type empty; } }\n"
-          % (len(alpha), "\n".join("%g" % a for a in alpha)))
-    write(out, "0/U", "volVectorField", "U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-          "boundaryField { walls { type noSlip; } frontAndBack { type empty; } }\n")
-    write(out, "0/p_rgh", "volScalarField", "p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
-          "boundaryField { walls { type fixedFluxPressure; value uniform 0; } frontAndBack { type empty; } }\n")
-    write(out, "constant/transportProperties", "dictionary", "transportProperties",
-          "phases (heavy light);\nheavy { transportModel Newtonian; nu %g; rho %g; }\n"
+          % (len(alpha), "\n".join("%g" % a for a in alpha)), "volScalarField")
+    write(out, "0", "U", "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+          "boundaryField { walls { type noSlip; } frontAndBack { type empty; } }\n", "volVectorField")
+    write(out, "0", "p_rgh", "dimensions [1 -1 -2 0 0 0 0];\ninternalField uniform 0;\n"
+          "boundaryField { walls { type fixedFluxPressure; value uniform 0; } frontAndBack { type empty; } }\n",
+          "volScalarField")
+    write(out, "constant", "transportProperties", "phases (heavy light);\nheavy { transportModel Newtonian; nu %g; rho %g; }\n"
           "light { transportModel Newtonian; nu %g; rho %g; }\nsigma 0;\n" % (nu, RHO_HEAVY, nu, RHO_LIGHT))
-    write(out, "constant/turbulenceProperties", "dictionary", "turbulenceProperties", "simulationType laminar;\n")
-    write(out, "constant/g", "uniformDimensionedVectorField", "g",
-          "dimensions [0 1 -2 0 0 0 0];\nvalue (0 %g 0);\n" % -G)
-    write(out, "system/fvSchemes", "dictionary", "fvSchemes", interFoamSchemes.FV_SCHEMES)
+    write(out, "constant", "turbulenceProperties", "simulationType laminar;\n")
+    write(out, "constant", "g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 %g 0);\n" % -G, "uniformDimensionedVectorField")
+    write(out, "system", "fvSchemes", interFoamSchemes.FV_SCHEMES)
     # a closed tank: p_rgh needs a reference
-    write(out, "system/fvSolution", "dictionary", "fvSolution",
-          interFoamSchemes.fvSolution("alpha.heavy", "GAMG", closed=True))
-    write(out, "system/controlDict", "dictionary", "controlDict", """application interFoam;
+    write(out, "system", "fvSolution", interFoamSchemes.fvSolution("alpha.heavy", "GAMG", closed=True))
+    write(out, "system", "controlDict", """application interFoam;
 startFrom latestTime; startTime 0; stopAt endTime; endTime 5; deltaT 1e-3;
 writeControl adjustableRunTime; writeInterval 0.25; purgeWrite 0; writeFormat ascii; writePrecision 6;
 timeFormat general; timePrecision 6; runTimeModifiable yes;

@@ -1,5 +1,6 @@
 """The discretisation schemes and solver settings of the interFoam twins
-(system/fvSchemes and system/fvSolution).
+(system/fvSchemes and system/fvSolution), and the writer of their
+dictionaries and fields.
 
 One place for the project's three twins, the oil-water pipe's (tutorials/
 openBoundaries/oilWaterPipe/makeCase.py), the layered channel's (tutorials/
@@ -9,6 +10,21 @@ tests the numerics the pipe comparison runs: first-order implicit time,
 linearUpwind momentum, vanLeer and MULES compression for alpha, linear
 elsewhere; PIMPLE with three pressure correctors.
 """
+
+import os
+
+
+def writeFoamFile(out, location, obj, body, cls="dictionary"):
+    """out/location/obj with an OpenFOAM header (ascii), written
+    atomically (temporary file, then rename)."""
+    path = os.path.join(out, location, obj)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       %s;\n"
+                "    location    \"%s\";\n    object      %s;\n}\n\n" % (cls, location, obj) + body)
+    os.replace(tmp, path)
+
 
 FV_SCHEMES = """ddtSchemes      { default Euler; }
 gradSchemes     { default Gauss linear; }

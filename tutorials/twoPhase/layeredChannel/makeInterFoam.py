@@ -38,6 +38,8 @@ import exact     # noqa: E402
 import foamdict  # noqa: E402
 import interFoamSchemes  # noqa: E402
 
+write = interFoamSchemes.writeFoamFile  # the twins' dictionaries and fields, written atomically
+
 WATER_ROWS, ROWS = 11, 31      # the SPH case's rows (system/sphParticlesDict)
 CELLS_PER_ROW = 2
 
@@ -45,20 +47,6 @@ CELLS_PER_ROW = 2
 def fail(msg):
     print("makeInterFoam.py: " + msg, file=sys.stderr)
     sys.exit(1)
-
-
-def header(cls, location, obj):
-    return ("FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       %s;\n"
-            "    location    \"%s\";\n    object      %s;\n}\n\n" % (cls, location, obj))
-
-
-def write(out, location, obj, body, cls="dictionary"):
-    path = os.path.join(out, location, obj)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(header(cls, location, obj) + body)
-    os.replace(tmp, path)
 
 
 def parameters(case):
