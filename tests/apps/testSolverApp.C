@@ -331,12 +331,109 @@ TEST_F(SolverCaseTest, dryRunCatchesAMisspeltSampledField)
 TEST_F(SolverCaseTest, unstableRunStopsWithTheParticleAndWritesItsLastGoodState)
 {
     // A fixed step a thousand times too long.
-    write("system/controlDict", controlDict(1, 0.5).replace(controlDict(1, 0.5).find("adjustTimeStep yes;"), 19,
-                                                            "adjustTimeStep no;").replace(controlDict(1, 0.5).find("deltaT 1e-4;"), 12, "deltaT 0.5;"));
+    write("system/controlDict", controlDict(1, 1).replace(controlDict(1, 1).find("adjustTimeStep yes;"), 19,
+                                                            "adjustTimeStep no;").replace(controlDict(1, 1).find("deltaT 1e-4;"), 12, "deltaT 0.5;"));
+    auto startFiles = [this] {
+        auto all = snapshot(dir);
+        for (auto it = all.begin(); it != all.end();)
+        {
+            it = it->first.rfind("0/", 0) == 0 ? std::next(it) : all.erase(it);
+        }
+        return all;
+    };
+    const auto before = startFiles();
     const Result r = run("sphFoam");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("Particle "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("last good state"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("after the step"), std::string::npos) << r.output;
+    // The first step of 0.5 s passes (not a write time), the second fails:
+    // its start is kept in its own time directory, and the start of the run
+    // stays as it was.
+    EXPECT_NE(r.output.find("Writing time 0.5 (last good state before the failure)"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_regular_file(dir / "0.5" / "uniform" / "time"));
+    EXPECT_TRUE(startFiles() == before) << "0/ was changed";
+}
+
+TEST_F(SolverCaseTest, timeStepCollapseNamesTheLimitingParticleAndWritesTheState)
+{
+    // Steps not shortened for write times, each below minDeltaT.
+    std::string dict = controlDict(0.02, 1000, "minDeltaT 1;\n");
+    dict.replace(dict.find("writeControl adjustableRunTime;"), 31, "writeControl timeStep;");
+    write("system/controlDict", dict);
+    const Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("fell below"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(minDeltaT)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Particle "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(before maxCo)"), std::string::npos) << r.output;
+    std::size_t times = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        times += e.is_directory() && std::isdigit(static_cast<unsigned char>(e.path().filename().string()[0]));
+    }
+    EXPECT_EQ(times, 2u) << "0 and the state after the collapsed step";
+}
+
+TEST_F(SolverCaseTest, timeNamesThatWouldCollideGetMorePrecision)
+{
+    // One significant digit cannot tell 1e-4 from 1.1e-4: every step is a
+    // write, and each must land in its own directory.
+    std::string dict = controlDict(1.2e-4, 1, "timePrecision 1;\n");
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"writeControl adjustableRunTime;", "writeControl timeStep;"},
+                                   {"adjustTimeStep yes;", "adjustTimeStep no;"}, {"deltaT 1e-4;", "deltaT 1e-5;"}})
+    {
+        dict.replace(dict.find(from), from.size(), to);
+    }
+    write("system/controlDict", dict);
+    const Result r = run("sphFoam");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("increased the timePrecision from 1 to 2"), std::string::npos) << r.output;
+    std::size_t times = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+    {
+        times += e.is_directory() && std::isdigit(static_cast<unsigned char>(e.path().filename().string()[0]));
+    }
+    EXPECT_EQ(times, 13u) << "0 and the twelve steps of 1e-5 (1e-05 ... 0.0001, 0.00011, 0.00012)";
+    EXPECT_TRUE(fs::is_directory(dir / "0.00011")) << r.output;
+}
+
+TEST_F(SolverCaseTest, timeOptionsPickTheStartTime)
+{
+    write("system/controlDict", controlDict(0.02, 0.01));
+    ASSERT_EQ(run("sphFoam").status, 0);
+    // controlDict says latestTime; -time 0.01 starts from the middle.
+    write("system/controlDict", controlDict(0.02, 0.01));
+    Result r = run("sphFoam", "-time 0.01 -dry-run");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Reading particle fields from " + dir.string() + "/0.01"), std::string::npos) << r.output;
+    // startFrom firstTime; -latestTime overrides it.
+    write("system/controlDict", controlDict(0.02, 0.01).replace(controlDict(0.02, 0.01).find("startFrom latestTime;"),
+                                                                21, "startFrom firstTime; "));
+    r = run("sphFoam", "-latestTime -dry-run");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Reading particle fields from " + dir.string() + "/0.02"), std::string::npos) << r.output;
+    const auto before = snapshot(dir);
+    r = run("sphFoam", "-time 0.015");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("no time directory"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" 0 0.01 0.02"), std::string::npos) << r.output;
+    r = run("sphFoam", "-time abc");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("not a number"), std::string::npos) << r.output;
+    EXPECT_TRUE(snapshot(dir) == before) << "the case was changed";
+}
+
+TEST_F(SolverCaseTest, aStartTimeWithoutItsDirectoryNamesTheKeywordAndItsLine)
+{
+    write("system/controlDict", controlDict(0.02, 0.01).replace(controlDict(0.02, 0.01).find("startFrom latestTime;"),
+                                                                21, "startFrom startTime;\nstartTime 0.005;"));
+    const auto before = snapshot(dir);
+    const Result r = run("sphFoam");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("FOAM FATAL IO ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("keyword: startTime"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("controlDict at line 4."), std::string::npos) << r.output;
+    EXPECT_EQ(snapshot(dir), before);
 }
 
 TEST_F(SolverCaseTest, stopAtWriteNowAndSigtermWriteAndStop)

@@ -622,6 +622,38 @@ never { a 1; }
     EXPECT_EQ(d.unusedKeys(false), (std::vector<std::string>{"dpp", "never"}));
 }
 
+TEST(DictionaryParsing, unusedEntriesSayWhereAndWhatTheyLikelyMisspell)
+{
+    const auto d = Dictionary::parse(R"(FoamFile { object x; }
+kernal wendlandC2;
+hByDP 1.3;
+sub
+{
+    tpye laminar;
+}
+colour red;
+)",
+                                     "parsing/misspelt.dict");
+    EXPECT_EQ(d.getOrDefault<std::string>("kernel", "cubicSpline"), "cubicSpline");
+    EXPECT_EQ(d.getOrDefault<double>("hByDp", 2), 2);
+    EXPECT_EQ(d.subDict("sub").getOrDefault<std::string>("type", "artificial"), "artificial");
+    const auto u = d.unusedEntries();
+    ASSERT_EQ(u.size(), 4u);
+    EXPECT_EQ(u[0].key, "kernal");
+    EXPECT_EQ(u[0].line, 2);
+    EXPECT_EQ(u[0].file, "parsing/misspelt.dict");
+    EXPECT_EQ(u[0].suggestion, "kernel");
+    EXPECT_EQ(u[1].key, "hByDP");
+    EXPECT_EQ(u[1].line, 3);
+    EXPECT_EQ(u[1].suggestion, "hByDp") << "case is ignored";
+    EXPECT_EQ(u[2].key, "sub.tpye");
+    EXPECT_EQ(u[2].line, 6);
+    EXPECT_EQ(u[2].suggestion, "type");
+    EXPECT_EQ(u[3].key, "colour");
+    EXPECT_EQ(u[3].line, 8);
+    EXPECT_EQ(u[3].suggestion, "") << "nothing asked for is near";
+}
+
 TEST(DictionaryParsing, writeAndParseRoundTrip)
 {
     const auto d = Dictionary::parse(R"(

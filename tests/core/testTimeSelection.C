@@ -132,6 +132,27 @@ TEST(TimeName, ZeroHasNoSignAndNoRoundOff)
     EXPECT_EQ(timeName(0.1 + 0.2 - 0.3, 6), "0");
 }
 
+TEST(TimeName, DistinctNameRaisesThePrecisionOnlyWhenNeeded)
+{
+    int precision = 1;
+    // 0.00011 and 0.0001 read the same with one digit: two are needed.
+    EXPECT_EQ(distinctTimeName(0.00011, 0.0001, "0.0001", precision), "0.00011");
+    EXPECT_EQ(precision, 2);
+    // Names that differ already keep the precision.
+    EXPECT_EQ(distinctTimeName(0.0002, 0.00011, "0.00011", precision), "0.0002");
+    EXPECT_EQ(precision, 2);
+    // The same time keeps its name (a second write of one state).
+    EXPECT_EQ(distinctTimeName(0.0002, 0.0002, "0.0002", precision), "0.0002");
+    EXPECT_EQ(precision, 2);
+    // Times one ulp apart: the precision stops at 17, the most a double has.
+    int p6 = 6;
+    const double a = 0.3;
+    const double b = std::nextafter(a, 1.0);
+    const std::string name = distinctTimeName(b, a, timeName(a, 6), p6);
+    EXPECT_EQ(p6, 17);
+    EXPECT_EQ(name, "0.30000000000000004");
+}
+
 TEST(TimeName, AccumulatedStepsGiveTheIntendedName)
 {
     double t = 0;

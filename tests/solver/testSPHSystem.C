@@ -4,13 +4,14 @@
 #include "ParticleKind.H"
 #include "SPHSystem.H"
 #include "TaitEquationOfState.H"
+#include "TimeSchemeUpdates.H"
 #include "solverTestHelpers.H"
 #include "error.H"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numeric>
+#include <map>
 #include <random>
 
 using namespace sph;
@@ -89,17 +90,37 @@ TEST_P(StillTank, twoLayersStayStill)
     s.phases.phase[1] = phase(1000, c0, 0, 0.1);  // heavy, below
     s.phaseNames = {"light", "heavy"};
     SPHSystem sys(twoLayerTank(s, dp, W, H), s);
-    const double massBefore = std::accumulate(sys.fields().mass.begin(), sys.fields().mass.end(), 0.0);
+    // Mass and particle count by phase and kind: a step that reorders the
+    // particles, or drops or relabels one, changes them.
+    auto inventory = [](const ParticleFields& f) {
+        std::map<std::pair<int, int>, std::pair<std::size_t, double>> byPhaseAndKind;
+        for (std::size_t i = 0; i < f.size(); ++i)
+        {
+            auto& entry = byPhaseAndKind[{f.phase[i], f.kind[i]}];
+            ++entry.first;
+            entry.second += f.mass[i];
+        }
+        return byPhaseAndKind;
+    };
+    const auto before = inventory(sys.fields());
+    ASSERT_EQ(before.size(), 4u) << "two phases, each with fluid and wall particles";
     run(sys, 0.3);
     const double uRef = std::sqrt(9.81 * H);
     // Measured: at most 0.3 % of sqrt(g H) at t = 0.3 s for every variant
     // here; eq. 12 with eq. 7's continuity grew to 36 % (an interface
     // instability), a wrong pressure term or wall does likewise.
     EXPECT_LT(maxFluidSpeed(sys.fields()), 0.01 * uRef);
-    const double massAfter = std::accumulate(sys.fields().mass.begin(), sys.fields().mass.end(), 0.0);
-    // Particles are neither made nor lost; only the summation order changes.
-    EXPECT_NEAR(massAfter, massBefore, 1e-13 * massBefore);
-    // No particle changed phase or left the tank.
+    const auto after = inventory(sys.fields());
+    ASSERT_EQ(after.size(), before.size());
+    for (const auto& [key, countAndMass] : before)
+    {
+        // Particles are neither made, lost nor relabelled; only the
+        // summation order of the masses may change.
+        EXPECT_EQ(after.at(key).first, countAndMass.first) << "phase " << key.first << ", kind " << key.second;
+        EXPECT_NEAR(after.at(key).second, countAndMass.second, 1e-13 * countAndMass.second)
+            << "phase " << key.first << ", kind " << key.second;
+    }
+    // No particle left the tank.
     for (std::size_t i = 0; i < sys.size(); ++i)
     {
         EXPECT_GT(sys.fields().position[i].y, -0.031);
@@ -313,4 +334,23 @@ TEST(SearchRadius, followsTheSkinAndThePeriod)
     s.periodic.min = Vector(0, 0, 0);
     s.periodic.max = Vector(0.055, 1, 0);
     EXPECT_DOUBLE_EQ(searchRadiusFor(s, 2.0, 0.01), (1 - 1e-12) * 0.055 / 2.5);
+}
+
+// Verlet's Euler steps: the interval given, or shorter where the step is a
+// sizeable part of the viscous limit (the leapfrog's parasitic mode grows
+// under diffusion).
+TEST(VerletEulerInterval, shortensOnlyNearTheViscousLimit)
+{
+    EXPECT_EQ(verletEulerInterval(40, 1e-4, 0), 40) << "no laminar viscosity";
+    EXPECT_EQ(verletEulerInterval(40, 1e-8, 1e-4), 40) << "far below the viscous limit";
+    // The two-phase Poiseuille case at maxCo 0.2 (q = 0.565): every second
+    // step, which runs it as accurately as the symplectic scheme; 10 drifted
+    // by 11 % and 40 blew up (doc/sphSchemes.md).
+    EXPECT_EQ(verletEulerInterval(40, 2.26244e-4, 4.0e-4), 2);
+    // At maxCo 0.1 (q = 0.28): 9; 10 was still accurate there, 40 was not.
+    EXPECT_EQ(verletEulerInterval(40, 1.13e-4, 4.0e-4), 9);
+    // At the limit itself every step is an Euler step.
+    EXPECT_EQ(verletEulerInterval(40, 4e-4, 4e-4), 1);
+    // Never longer than asked.
+    EXPECT_EQ(verletEulerInterval(5, 1.13e-4, 4.0e-4), 5);
 }

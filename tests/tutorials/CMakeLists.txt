@@ -17,6 +17,18 @@ foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase twoPhase/shear
                          ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
 
+# The channel flows with the Verlet scheme: its leapfrog is unstable for
+# viscous diffusion unless the Euler steps come often enough
+# (verletEulerInterval); the same error bounds as the symplectic runs.
+foreach(case twoPhase/poiseuilleTwoPhase twoPhase/couetteTwoPhase)
+    string(REPLACE "/" "_" name ${case})
+    add_test(NAME tutorial_${name}_verlet
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${PROJECT_SOURCE_DIR}/tutorials/${case}
+                ${CMAKE_CURRENT_BINARY_DIR}/${name}_verlet timeScheme=verlet)
+    set_tests_properties(tutorial_${name}_verlet PROPERTIES LABELS tutorial TIMEOUT 600
+                         ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
+
 # The analysis scripts' own tests: synthetic runs with known errors, so that
 # a tutorial's figures rest on a script that is itself checked.
 foreach(script twoPhase/analysis/test_exact.py twoPhase/analysis/test_couetteStartup.py

@@ -11,6 +11,8 @@ using namespace sph;
 int main(int argc, char** argv)
 {
     ArgList args("sphFoam", "Solve the case: weakly-compressible SPH, one or more fluid phases.");
+    args.addOption("time", "T", "Start from the time directory of time T (overrides controlDict's startFrom and startTime)");
+    args.addBoolOption("latestTime", "Start from the latest time directory (overrides controlDict's startFrom)");
     args.addOption("device", "cpu|cuda|auto", "Where the particles are stepped (overrides controlDict's device; default auto: the GPU when one is present)");
     return runApplication(args, argc, argv, [](ArgList& args) {
         args.printBanner(std::cout);

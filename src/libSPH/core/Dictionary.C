@@ -4,6 +4,7 @@
 #include "error.H"
 
 #include <algorithm>
+#include <cctype>
 #include <regex>
 #include <sstream>
 
@@ -50,6 +51,7 @@ const std::string& Dictionary::fileName() const
 
 const Entry* Dictionary::findEntry(const std::string& key) const
 {
+    asked_.insert(key);
     // The exact spelling first, patterns included (as OpenFOAM's hashed
     // look-up does): "(left|right)Wall" does not match itself as a regex, but
     // set(), remove(), merging and fatal() all need to find it by its name.
@@ -368,7 +370,41 @@ void Dictionary::write(std::ostream& os, int indent) const
 
 std::vector<std::string> Dictionary::unusedKeys(bool recursive) const
 {
-    std::vector<std::string> unused;
+    std::vector<std::string> keys;
+    for (const auto& u : unusedEntries(recursive))
+    {
+        keys.push_back(u.key);
+    }
+    return keys;
+}
+
+// Edit distance (insertions, deletions, substitutions; case ignored).
+static std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+    {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1]))
+                == std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::vector<Dictionary::UnusedEntry> Dictionary::unusedEntries(bool recursive) const
+{
+    std::vector<UnusedEntry> unused;
     for (const auto& e : entries_)
     {
         // The header, and plain entries of an #include-d file: such a file
@@ -379,13 +415,31 @@ std::vector<std::string> Dictionary::unusedKeys(bool recursive) const
         }
         if (!used_.count(e.keyword()))
         {
-            unused.push_back(e.keyword());
+            // The nearest keyword the code asked for and did not find: at
+            // most two edits away (a third of a short keyword).
+            UnusedEntry u{e.keyword(), e.fileName(), e.line(), ""};
+            std::size_t best = std::min<std::size_t>(2, (e.keyword().size() + 2) / 3);
+            for (const auto& asked : asked_)
+            {
+                // Present keywords were asked for too (the parser's own
+                // look-ups): only an absent one can be what was meant.
+                const bool present = std::any_of(entries_.begin(), entries_.end(),
+                                                 [&asked](const Entry& x) { return x.keyword() == asked; });
+                const std::size_t d = editDistance(e.keyword(), asked);
+                if (!present && d <= best)
+                {
+                    best = d;
+                    u.suggestion = asked;
+                }
+            }
+            unused.push_back(u);
         }
         else if (recursive && e.isDict())
         {
-            for (const auto& k : e.dict().unusedKeys(true))
+            for (auto u : e.dict().unusedEntries(true))
             {
-                unused.push_back(e.keyword() + "." + k);
+                u.key = e.keyword() + "." + u.key;
+                unused.push_back(u);
             }
         }
     }

@@ -95,7 +95,16 @@ public:
 
     // ---- keywords that were never looked up (likely typos)
     std::vector<std::string> unusedKeys(bool recursive = true) const;
-    // Closest valid keyword among the ones looked up, for "did you mean".
+    // The same with where each is (file, line) and, where one is near,
+    // the keyword looked up but absent that it likely misspells.
+    struct UnusedEntry
+    {
+        std::string key;         // scoped: "sub.key"
+        std::string file;
+        int line = 0;
+        std::string suggestion;  // "" where none is near
+    };
+    std::vector<UnusedEntry> unusedEntries(bool recursive = true) const;
     void markUsed(const std::string& key) const { used_.insert(key); }
 
 private:
@@ -109,6 +118,7 @@ private:
     int endLine_ = 0;
     std::vector<Entry> entries_;
     mutable std::set<std::string> used_;
+    mutable std::set<std::string> asked_;  // every keyword looked up, found or not
 };
 
 // ---------------------------------------------------------------------------

@@ -43,4 +43,14 @@ std::string timeName(double t, int timePrecision)
     return os.str();
 }
 
+std::string distinctTimeName(double t, double previousTime, const std::string& previousName, int& timePrecision)
+{
+    std::string name = timeName(t, timePrecision);
+    while (t != previousTime && name == previousName && timePrecision < 17)
+    {
+        name = timeName(t, ++timePrecision);
+    }
+    return name;
+}
+
 } // namespace sph

@@ -14,4 +14,10 @@ void appendInteger(std::string& out, long v);
 // digits ("0", "0.05", "1e-05", "12.5").
 std::string timeName(double t, int timePrecision);
 
+// The name of time t where the last name written, previousName, belongs to
+// the earlier time previousTime: when timePrecision digits cannot tell the
+// two apart, the precision is raised until they can (as OpenFOAM's Time
+// does), and timePrecision comes back raised. Equal times keep their name.
+std::string distinctTimeName(double t, double previousTime, const std::string& previousName, int& timePrecision);
+
 } // namespace sph

@@ -5,11 +5,16 @@ namespace sph
 
 std::size_t reportUnusedKeys(std::ostream& os, const Dictionary& dict)
 {
-    const auto unused = dict.unusedKeys(true);
-    for (const auto& k : unused)
+    const auto unused = dict.unusedEntries(true);
+    for (const auto& u : unused)
     {
-        os << "--> FOAM Warning : keyword '" << k << "' in " << dict.fileName()
-           << " is not used (misspelt or not valid here)\n";
+        os << "--> FOAM Warning : keyword '" << u.key << "' in " << u.file << " at line " << u.line
+           << " is not used (misspelt or not valid here)";
+        if (!u.suggestion.empty())
+        {
+            os << "; did you mean '" << u.suggestion << "'?";
+        }
+        os << '\n';
     }
     return unused.size();
 }

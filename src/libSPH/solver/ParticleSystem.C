@@ -2,6 +2,7 @@
 #include "ParticleKind.H"
 #include "SPHSystem.H"
 #include "TaitEquationOfState.H"
+#include "TimeSchemeUpdates.H"
 #include "error.H"
 #include "numberFormat.H"
 #ifdef SPH_HAVE_CUDA
@@ -81,6 +82,7 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
     }
     SystemBounds bounds;
     bounds.hMax = *std::max_element(f.h.begin(), f.h.end());
+    bounds.hMin = *std::min_element(f.h.begin(), f.h.end());
     if (settings.variableSmoothingLength && !(settings.h0 > 0))
     {
         throw FatalError("The variable smoothing length needs h0 > 0 (constant/domain), got " + formatScalar(settings.h0));
@@ -169,8 +171,14 @@ double searchRadiusFor(const SolverSettings& settings, double support, double hM
 }
 
 double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,
-                         const SystemBounds& bounds, std::string& limitedBy)
+                         const SystemBounds& bounds, std::string& limitedBy, double* viscousLimit)
 {
+    const double h = hMin > 0 ? hMin : bounds.hMin;
+    const double dtViscous = bounds.nuMax > 0 && h > 0 ? viscousStepLimit(h, bounds.nuMax) : 0;
+    if (viscousLimit)
+    {
+        *viscousLimit = dtViscous;
+    }
     if (!limits.adjust)
     {
         limitedBy = "fixed";
@@ -185,9 +193,8 @@ double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dt
         dt = limits.maxCo * dtForce;
         limitedBy = "force";
     }
-    if (bounds.nuMax > 0)
+    if (dtViscous > 0)
     {
-        const double dtViscous = 0.125 * hMin * hMin / bounds.nuMax;
         if (dtViscous < dt)
         {
             dt = dtViscous;
@@ -212,10 +219,12 @@ double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dt
     return dt;
 }
 
-StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust)
+StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust,
+                        double viscousLimit)
 {
     StepReport report;
     report.limitedBy = limitedBy;
+    report.viscousLimit = viscousLimit;
     const double adjusted = adjust(dt);
     if (adjusted < 0.99 * dt)
     {
@@ -240,6 +249,42 @@ ParticleFields withPressureFromDensity(ParticleFields out, const SolverSettings&
 static std::string str(const Vector& v)
 {
     return "(" + formatScalar(v.x, 8) + " " + formatScalar(v.y, 8) + " " + formatScalar(v.z, 8) + ")";
+}
+
+std::string stepLimitingParticleMessage(const ParticleFields& f, const std::vector<double>& h,
+                                        const std::vector<Vector>& ace, const std::vector<double>& c,
+                                        const std::vector<double>& sigma)
+{
+    std::size_t worst = f.size();
+    double smallest = std::numeric_limits<double>::max();
+    bool byForce = false;
+    for (std::size_t s = 0; s < f.size(); ++s)
+    {
+        if (f.kind[s] != static_cast<int>(ParticleKind::fluid))
+        {
+            continue;
+        }
+        const StepLimits l = particleStepLimits(h[s], ace[s], c[s], sigma[s]);
+        if (std::min(l.force, l.acoustic) < smallest)
+        {
+            smallest = std::min(l.force, l.acoustic);
+            byForce = l.force < l.acoustic;
+            worst = s;
+        }
+    }
+    if (worst == f.size())
+    {
+        return "No fluid particle limits the step.";
+    }
+    const std::string what = byForce
+        ? "its acceleration " + str(ace[worst]) + " (|a| " + formatScalar(mag(ace[worst]), 6)
+            + " m/s^2) sets the force limit sqrt(h/|a|) = " + formatScalar(smallest, 6) + " s"
+        : "its sound speed " + formatScalar(c[worst], 6) + " m/s and pair speed max_j h|u_ij . r_ij|/(r_ij^2 + eta^2) "
+            + formatScalar(sigma[worst], 6) + " m/s set the acoustic limit h/(c + sigma) = " + formatScalar(smallest, 6)
+            + " s";
+    return "Particle " + std::to_string(worst) + " (fluid, phase " + f.phaseNames[static_cast<std::size_t>(f.phase[worst])]
+        + ", at " + str(f.position[worst]) + ", h " + formatScalar(h[worst], 6) + "): " + what
+        + " (before maxCo).";
 }
 
 std::string badParticleMessage(const ParticleFields& start, const SolverSettings&, std::size_t s, const Vector& x,

@@ -28,6 +28,7 @@ struct StepReport
 {
     double deltaT = 0;
     std::string limitedBy;  // "acoustic", "force", "viscous", "maxDeltaT", "write time", "fixed"
+    double viscousLimit = 0;  // the step's viscous limit, 0 without laminar viscosity (Verlet's Euler steps)
 };
 
 class ParticleSystem
@@ -56,6 +57,10 @@ public:
     virtual std::string timingReport() const { return ""; }
     // What crossed the open boundaries so far (null without any).
     virtual const OpenBoundaryCounts* openBoundaryCounts() const { return nullptr; }
+    // The fluid particle whose force or acoustic limit was the smallest at
+    // the last rates, and the quantity that set it: for the message of a
+    // collapsing time step.
+    virtual std::string stepLimitingParticle() const = 0;
 };
 
 enum class DeviceChoice { cpu, cuda, automatic };
@@ -73,6 +78,7 @@ std::unique_ptr<ParticleSystem> makeParticleSystem(ParticleFields fields, const 
 struct SystemBounds
 {
     double hMax = 0;
+    double hMin = 0;                  // at the start: the viscous limit of fixed steps
     double nuMax = 0;                 // largest kinematic viscosity (viscous step limit)
     double capillary = 0;             // sigma / smallest rho0 (surface tension's step limit)
     Vector allowedMin, allowedMax;    // escape box in non-periodic directions
@@ -92,13 +98,19 @@ SystemBounds prepareParticles(ParticleFields& f, const SolverSettings& settings)
 // takes the slack down to 0.4 of it.
 double searchRadiusFor(const SolverSettings& settings, double support, double hMax);
 
+// The viscous diffusion limit of Morris et al. 1997: 0.125 h^2 / nu.
+inline double viscousStepLimit(double h, double nu) { return 0.125 * h * h / nu; }
+
 // The step from the particles' smallest force and acoustic limits and the
 // global ones (viscous, capillary, maxCo, maxDeltaT), naming what limited it.
+// hMin 0 (a fixed step) takes the start's. viscousLimit, where given, gets
+// the viscous limit (0 without laminar viscosity), limiting or not.
 double combineStepLimits(const TimeStepLimits& limits, double dtForce, double dtAcoustic, double hMin,
-                         const SystemBounds& bounds, std::string& limitedBy);
+                         const SystemBounds& bounds, std::string& limitedBy, double* viscousLimit = nullptr);
 
 // The step after shortening for a write time, and what limited it.
-StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust);
+StepReport adjustedStep(double dt, const std::string& limitedBy, const std::function<double(double)>& adjust,
+                        double viscousLimit = 0);
 
 // The fields with p from the equation of state of each particle's phase.
 ParticleFields withPressureFromDensity(ParticleFields f, const SolverSettings& settings);
@@ -106,6 +118,12 @@ ParticleFields withPressureFromDensity(ParticleFields f, const SolverSettings& s
 // The names of Verlet's previous level among the extra fields.
 const char* verletPreviousVelocityName();
 const char* verletPreviousDensityName();
+
+// "Particle i (kind, phase, at x) ..." naming what sets its step limit: the
+// fluid particle of the smallest Monaghan limit among h, ace, c, sigma.
+std::string stepLimitingParticleMessage(const ParticleFields& f, const std::vector<double>& h,
+                                        const std::vector<Vector>& ace, const std::vector<double>& c,
+                                        const std::vector<double>& sigma);
 
 // The FatalError message for particle s of `start` whose new state is bad.
 std::string badParticleMessage(const ParticleFields& start, const SolverSettings& settings, std::size_t s,

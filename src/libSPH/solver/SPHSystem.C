@@ -131,11 +131,16 @@ void SPHSystem::evaluate(const std::vector<Vector>& x, const std::vector<Vector>
     }
 }
 
-double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) const
+std::string SPHSystem::stepLimitingParticle() const
+{
+    return stepLimitingParticleMessage(f_, f_.h, ace_, c_, sigma_);
+}
+
+double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy, double* viscousLimit) const
 {
     if (!limits.adjust)
     {
-        return combineStepLimits(limits, 0, 0, 0, SystemBounds(), limitedBy);
+        return combineStepLimits(limits, 0, 0, 0, bounds_, limitedBy, viscousLimit);
     }
     double dtForce = std::numeric_limits<double>::max(), dtAcoustic = dtForce;
     const int n = static_cast<int>(f_.size());
@@ -152,7 +157,7 @@ double SPHSystem::deltaT(const TimeStepLimits& limits, std::string& limitedBy) c
         dtAcoustic = std::min(dtAcoustic, l.acoustic);
     }
     const double hMin = *std::min_element(f_.h.begin(), f_.h.end());
-    return combineStepLimits(limits, dtForce, dtAcoustic, hMin, bounds_, limitedBy);
+    return combineStepLimits(limits, dtForce, dtAcoustic, hMin, bounds_, limitedBy, viscousLimit);
 }
 
 double SPHSystem::stableDeltaT(const TimeStepLimits& limits, std::string* limitedBy)
@@ -326,8 +331,9 @@ StepReport SPHSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::fu
 {
     evaluate(f_.position, f_.U, f_.rho);
     std::string limitedBy;
-    const double dt = deltaT(limits, limitedBy);
-    return adjustedStep(dt, limitedBy, adjust);
+    double viscousLimit = 0;
+    const double dt = deltaT(limits, limitedBy, &viscousLimit);
+    return adjustedStep(dt, limitedBy, adjust, viscousLimit);
 }
 
 StepReport SPHSystem::symplectic(const TimeStepLimits& limits, const std::function<double(double)>& adjust)
@@ -379,8 +385,9 @@ StepReport SPHSystem::verlet(long index, const TimeStepLimits& limits, const std
     const double dt = report.deltaT;
 
     // Every verletCorrectorInterval steps an Euler step decouples the two
-    // leapfrog levels (Monaghan 1994; DualSPHysics' VerletSteps).
-    const bool euler = index % settings_.verletCorrectorInterval == 0;
+    // leapfrog levels (Monaghan 1994; DualSPHysics' VerletSteps), sooner
+    // where viscous diffusion would let them drift apart first.
+    const bool euler = index % verletEulerInterval(settings_.verletCorrectorInterval, dt, report.viscousLimit) == 0;
     std::vector<Vector>& uPrev = f_.extraVectors[verletPreviousVelocityName()];
     std::vector<double>& rhoPrev = f_.extraScalars[verletPreviousDensityName()];
     resizeNewState();

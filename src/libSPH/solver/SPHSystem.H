@@ -33,6 +33,7 @@ public:
     const SolverSettings& settings() const { return settings_; }
     std::size_t size() const override { return f_.size(); }
     std::string backendName() const override;
+    std::string stepLimitingParticle() const override;
 
     // The kernel support radius at the largest h.
     double searchRadius() const;
@@ -49,7 +50,7 @@ private:
     // The equation of state at rho (p_, c_) and the inputs of the pair loops.
     RateInputs stateInputs(const std::vector<Vector>& x, const std::vector<Vector>& u, const std::vector<double>& rho);
     void evaluate(const std::vector<Vector>& x, const std::vector<Vector>& u, std::vector<double>& rho);
-    double deltaT(const TimeStepLimits& limits, std::string& limitedBy) const;
+    double deltaT(const TimeStepLimits& limits, std::string& limitedBy, double* viscousLimit = nullptr) const;
     // Rates at the current state and the step they allow (both schemes start so).
     StepReport ratesAndDeltaT(const TimeStepLimits& limits, const std::function<double(double)>& adjust);
     void reorderByCell();

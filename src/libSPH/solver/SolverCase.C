@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <iomanip>
 #include <memory>
 #include <optional>
@@ -35,27 +36,73 @@ std::time_t modificationTime(const std::string& path)
     return ::stat(path.c_str(), &st) == 0 ? st.st_mtime : 0;
 }
 
-std::string startTimeName(const TimeControls& c, const std::string& caseDir)
+std::string timeNames(const std::vector<TimeDir>& times)
+{
+    std::string names;
+    for (const auto& t : times)
+    {
+        names += " " + t.name;
+    }
+    return names;
+}
+
+const TimeDir* timeAt(const std::vector<TimeDir>& times, double value)
+{
+    for (const auto& t : times)
+    {
+        if (std::abs(t.value - value) <= 1e-12 * std::max(1.0, std::abs(value)))
+        {
+            return &t;
+        }
+    }
+    return nullptr;
+}
+
+// The time to start from: -time T, -latestTime, or controlDict's startFrom.
+std::string startTimeName(const ArgList& args, const TimeControls& c, const Dictionary& controlDict,
+                          const std::string& caseDir)
 {
     const std::vector<TimeDir> times = listTimes(caseDir);
     if (times.empty())
     {
         throw FatalError("No time directory in " + caseDir + ": generate the particles with sphParticles first");
     }
+    if (args.found("time") && args.found("latestTime"))
+    {
+        throw FatalError("-time and -latestTime both given: pick one start time");
+    }
+    if (args.found("latestTime"))
+    {
+        return times.back().name;
+    }
+    if (args.found("time"))
+    {
+        const std::string text = args.option("time");
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0')
+        {
+            throw FatalError("-time " + text + ": not a number (the time to start from)");
+        }
+        if (const TimeDir* t = timeAt(times, value))
+        {
+            return t->name;
+        }
+        throw FatalError("-time " + text + ": no time directory for it in " + caseDir + "; the case has:"
+                         + timeNames(times));
+    }
     switch (c.startFrom)
     {
         case StartFrom::firstTime: return times.front().name;
         case StartFrom::latestTime: return times.back().name;
         case StartFrom::startTime:
-            for (const auto& t : times)
+            if (const TimeDir* t = timeAt(times, c.startTime))
             {
-                if (std::abs(t.value - c.startTime) <= 1e-12 * std::max(1.0, std::abs(c.startTime)))
-                {
-                    return t.name;
-                }
+                return t->name;
             }
-            throw FatalError("startFrom startTime: no time directory for startTime " + formatScalar(c.startTime)
-                             + " in " + caseDir);
+            controlDict.fatal("startTime", "startFrom startTime: no time directory for startTime "
+                                               + formatScalar(c.startTime) + " in " + caseDir
+                                               + "; the case has:" + timeNames(times));
     }
     return times.back().name;
 }
@@ -90,7 +137,7 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
     log_ << "Reading " << args.path("system/sphSchemes") << ", constant/g, constant/domain\n";
     settings_ = SolverSettings::read(caseDir_, phases);
 
-    const std::string start = startTimeName(controls_, caseDir_);
+    const std::string start = startTimeName(args, controls_, controlDict, caseDir_);
     log_ << "Reading particle fields from " << caseDir_ << "/" << start << "\n";
     TimeState state;
     ParticleFields fields = readTimeDirectory(caseDir_, start, &state);
@@ -98,6 +145,7 @@ SolverCase::SolverCase(const ArgList& args, std::ostream& log) : log_(log), case
     index_ = startIndex_ = state.index;
     lastDeltaT_ = state.deltaT > 0 ? state.deltaT : controls_.deltaT;
     lastWritten_ = start;
+    lastWrittenTime_ = time_;
 
     system_ = makeParticleSystem(std::move(fields), settings_, device_);
     log_ << "Backend: " << system_->backendName() << '\n';
@@ -194,9 +242,17 @@ void SolverCase::rereadControlDict()
 
 void SolverCase::write(const char* why)
 {
-    const std::string name = timeName(time_, controls_.timePrecision);
+    const int precision = controls_.timePrecision;
+    const std::string name = distinctTimeName(time_, lastWrittenTime_, lastWritten_, controls_.timePrecision);
+    if (controls_.timePrecision != precision)
+    {
+        log_ << "--> FOAM Warning : increased the timePrecision from " << precision << " to "
+             << controls_.timePrecision << " to tell time " << formatScalar(time_) << " from the time "
+             << lastWritten_ << " written before it\n";
+    }
     writeTimeDirectory(caseDir_, name, system_->fieldsForWrite(), TimeState{time_, lastDeltaT_, index_}, controls_.format);
     lastWritten_ = name;
+    lastWrittenTime_ = time_;
     log_ << "    Writing time " << name << " (" << why << ")\n";
 }
 
@@ -266,8 +322,13 @@ void SolverCase::advance()
     }
     catch (const FatalError&)
     {
-        // The state is still the last good one: keep it for inspection and restart.
-        write("last good state before the failure");
+        // The state is still the last good one: keep it for inspection and
+        // restart (where it is not on disk already: a failure in the first
+        // step leaves the start as it was).
+        if (time_ != lastWrittenTime_)
+        {
+            write("last good state before the failure");
+        }
         throw;
     }
     // Kahan-compensated time, so that a long run meets its write times.
@@ -357,8 +418,8 @@ void SolverCase::advance()
         throw FatalError("The time step " + formatScalar(report.deltaT, 6) + " (limited by " + report.limitedBy
                          + ") fell below " + formatScalar(minDeltaT, 6)
                          + (controls_.minDeltaT > 0 ? " (minDeltaT)" : " (a millionth of the first step)")
-                         + " at time " + formatScalar(time_, 10) + ": the run is unstable. The state is in time "
-                         + lastWritten_ + ".");
+                         + " at time " + formatScalar(time_, 10) + ": the run is unstable. "
+                         + system_->stepLimitingParticle() + " The state is in time " + lastWritten_ + ".");
     }
 }
 

@@ -74,6 +74,7 @@ private:
     long startIndex_ = 0;
     long stepsDone_ = 0;
     std::string lastWritten_;
+    double lastWrittenTime_ = 0;
     bool stop_ = false;
     long logInterval_ = 100;
 };

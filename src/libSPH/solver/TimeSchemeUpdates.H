@@ -10,6 +10,8 @@
 #include "NeighbourGrid.H"
 #include "ParticleKind.H"
 
+#include <cmath>
+
 namespace sph
 {
 
@@ -96,6 +98,26 @@ SPH_HD inline ParticleUpdate verletUpdate(int kind, bool dynamicWalls, bool eule
         r.rho = rho;
     }
     return r;
+}
+
+// How often Verlet takes its Euler step. The leapfrog is unstable for
+// viscous diffusion (Richardson's scheme): its parasitic mode grows by
+// q + sqrt(1 + q^2) a step, q = dt / viscousLimit (the fastest viscous
+// mode's decay over the step, about 1 at the limit), and an Euler step
+// leaves q^2 of it. So the interval is verletCorrectorInterval, or shorter,
+// the most steps over which that growth stays within what one Euler step
+// removes. Without laminar viscosity (viscousLimit 0) it is the interval.
+// Calibrated on the two-phase Poiseuille case (doc/sphSchemes.md).
+inline int verletEulerInterval(int interval, double dt, double viscousLimit)
+{
+    if (!(viscousLimit > 0) || !(dt > 0))
+    {
+        return interval;
+    }
+    const double q = dt / viscousLimit;
+    const double growth = std::log(q + std::sqrt(1 + q * q));
+    const double steps = std::floor(-2 * std::log(q) / growth);
+    return steps < 1 ? 1 : (steps < interval ? static_cast<int>(steps) : interval);
 }
 
 // A state the run must stop on: not finite, a non-positive density, or a

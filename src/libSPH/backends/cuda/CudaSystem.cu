@@ -484,6 +484,7 @@ public:
                     const std::function<double(double)>& adjust) override;
     const ParticleFields& fields() const override;
     ParticleFields fieldsForWrite() const override;
+    std::string stepLimitingParticle() const override;
     const RateEvaluator& evaluator() const override { return *hostEvaluator_; }
     std::size_t size() const override { return n_; }
     std::string backendName() const override
@@ -996,19 +997,20 @@ StepReport CudaSystem::ratesAndDeltaT(const TimeStepLimits& limits, const std::f
     evaluate(x_.data(), u_.data(), rho_.data());
     std::string limitedBy;
     double dt = 0;
+    double viscousLimit = 0;
     if (limits.adjust)
     {
         const Limits l = thrust::transform_reduce(
             thrust::cuda::par(scratch_), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(ni_),
             LimitsOf{kind_.data(), h_.data(), ace_.data(), c_.data(), sigma_.data()},
             Limits{DBL_MAX, DBL_MAX, DBL_MAX}, LimitsMin());
-        dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_, limitedBy);
+        dt = combineStepLimits(limits, l.force, l.acoustic, l.hMin, bounds_, limitedBy, &viscousLimit);
     }
     else
     {
-        dt = combineStepLimits(limits, 0, 0, 0, SystemBounds(), limitedBy);
+        dt = combineStepLimits(limits, 0, 0, 0, bounds_, limitedBy, &viscousLimit);
     }
-    return adjustedStep(dt, limitedBy, adjust);
+    return adjustedStep(dt, limitedBy, adjust, viscousLimit);
 }
 
 void CudaSystem::updateSmoothingLength()
@@ -1161,7 +1163,7 @@ StepReport CudaSystem::verlet(long index, const TimeStepLimits& limits, const st
     const bool dynamicWalls = settings_.features.boundary == BoundaryChoice::dynamic;
     const StepReport report = ratesAndDeltaT(limits, adjust);
     const double dt = report.deltaT;
-    const bool euler = index % settings_.verletCorrectorInterval == 0;
+    const bool euler = index % verletEulerInterval(settings_.verletCorrectorInterval, dt, report.viscousLimit) == 0;
     verletKernel<<<blocks(n_), block>>>(ni_, dynamicWalls, euler, dt, ConstState{x_.data(), u_.data(), rho_.data()},
                                         uPrev_.data(), rhoPrev_.data(), kind_.data(), phase_.data(), h_.data(),
                                         settings_.phases, ace_.data(), arho_.data(), shiftInputs(), settings_.periodic,
@@ -1223,6 +1225,17 @@ const ParticleFields& CudaSystem::fields() const
     }
     hostCurrent_ = true;
     return host_;
+}
+
+std::string CudaSystem::stepLimitingParticle() const
+{
+    const ParticleFields& f = fields();
+    std::vector<Vector> ace(f.size());
+    std::vector<double> c(f.size()), sigma(f.size());
+    ace_.download(ace.data());
+    c_.download(c.data());
+    sigma_.download(sigma.data());
+    return stepLimitingParticleMessage(f, f.h, ace, c, sigma);
 }
 
 ParticleFields CudaSystem::fieldsForWrite() const
