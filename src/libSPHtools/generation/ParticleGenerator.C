@@ -10,6 +10,7 @@
 #include "numberFormat.H"
 #include "generation/shapeFromDict.H"
 
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <unordered_map>
@@ -422,12 +423,37 @@ void ParticleGenerator::printSummary(std::ostream& os, const ParticleFields& f) 
                << std::setw(12) << byKind[static_cast<std::size_t>(k)] << '\n';
         }
     }
-    os << "\nFluid particles by phase:\n";
-    const auto byPhase = f.countFluidByPhase();
+    // Every phase's particles of each kind present (walls take a phase too:
+    // their density and equation of state).
+    std::vector<std::array<std::size_t, nParticleKinds>> byPhase(f.phaseNames.size());
+    for (auto& counts : byPhase)
+    {
+        counts.fill(0);
+    }
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+        ++byPhase[static_cast<std::size_t>(f.phase[i])][static_cast<std::size_t>(f.kind[i])];
+    }
+    os << "\nParticles by phase: " << std::right;
+    for (int k = 0; k < nParticleKinds; ++k)
+    {
+        if (byKind[static_cast<std::size_t>(k)])
+        {
+            os << std::setw(12) << kindName(static_cast<ParticleKind>(k));
+        }
+    }
+    os << '\n';
     for (std::size_t i = 0; i < byPhase.size(); ++i)
     {
-        os << "    " << std::left << std::setw(20) << f.phaseNames[i] << std::right << std::setw(12) << byPhase[i]
-           << "   (rho0 " << phases_[i].rho0 << ")\n";
+        os << "    " << std::left << std::setw(16) << f.phaseNames[i] << std::right;
+        for (int k = 0; k < nParticleKinds; ++k)
+        {
+            if (byKind[static_cast<std::size_t>(k)])
+            {
+                os << std::setw(12) << byPhase[i][static_cast<std::size_t>(k)];
+            }
+        }
+        os << "   (rho0 " << phases_[i].rho0 << ")\n";
     }
     BoundBox bb;
     for (const auto& x : f.position)
