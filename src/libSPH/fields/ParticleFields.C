@@ -136,18 +136,4 @@ std::vector<std::size_t> ParticleFields::countByKind() const
     return count;
 }
 
-std::vector<std::size_t> ParticleFields::countFluidByPhase() const
-{
-    std::vector<std::size_t> count(phaseNames.size(), 0);
-    for (std::size_t i = 0; i < size(); ++i)
-    {
-        if (kind[i] == static_cast<int>(ParticleKind::fluid) && phase[i] >= 0
-            && static_cast<std::size_t>(phase[i]) < count.size())
-        {
-            ++count[static_cast<std::size_t>(phase[i])];
-        }
-    }
-    return count;
-}
-
 } // namespace sph

@@ -44,9 +44,8 @@ struct ParticleFields
     // Throws FatalError naming the field whose length differs.
     void checkSizes() const;
 
-    // Count per kind, and per phase (fluid particles only).
+    // Count per kind.
     std::vector<std::size_t> countByKind() const;
-    std::vector<std::size_t> countFluidByPhase() const;
 };
 
 } // namespace sph
