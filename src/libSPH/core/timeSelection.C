@@ -111,4 +111,14 @@ std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::s
     return out;
 }
 
+std::string timeNameList(const std::vector<TimeDir>& times)
+{
+    std::string names;
+    for (const auto& t : times)
+    {
+        names += (names.empty() ? "" : " ") + t.name;
+    }
+    return names;
+}
+
 } // namespace sph

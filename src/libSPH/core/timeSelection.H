@@ -23,4 +23,7 @@ std::vector<TimeDir> selectTimes(const std::vector<TimeDir>& times, const std::s
 
 bool isTimeName(const std::string& name, double& value);
 
+// The names, space-separated ("0 0.1 0.2"), for messages.
+std::string timeNameList(const std::vector<TimeDir>& times);
+
 } // namespace sph

@@ -36,16 +36,6 @@ std::time_t modificationTime(const std::string& path)
     return ::stat(path.c_str(), &st) == 0 ? st.st_mtime : 0;
 }
 
-std::string timeNames(const std::vector<TimeDir>& times)
-{
-    std::string names;
-    for (const auto& t : times)
-    {
-        names += " " + t.name;
-    }
-    return names;
-}
-
 const TimeDir* timeAt(const std::vector<TimeDir>& times, double value)
 {
     for (const auto& t : times)
@@ -88,8 +78,8 @@ std::string startTimeName(const ArgList& args, const TimeControls& c, const Dict
         {
             return t->name;
         }
-        throw FatalError("-time " + text + ": no time directory for it in " + caseDir + "; the case has:"
-                         + timeNames(times));
+        throw FatalError("-time " + text + ": no time directory for it in " + caseDir + "; the case has: "
+                         + timeNameList(times));
     }
     switch (c.startFrom)
     {
@@ -102,7 +92,7 @@ std::string startTimeName(const ArgList& args, const TimeControls& c, const Dict
             }
             controlDict.fatal("startTime", "startFrom startTime: no time directory for startTime "
                                                + formatScalar(c.startTime) + " in " + caseDir
-                                               + "; the case has:" + timeNames(times));
+                                               + "; the case has: " + timeNameList(times));
     }
     return times.back().name;
 }

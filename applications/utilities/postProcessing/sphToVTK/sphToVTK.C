@@ -18,13 +18,8 @@ static int convert(ArgList& args)
     if (times.empty())
     {
         const std::vector<TimeDir> all = listTimes(args.caseDir());
-        std::string names;
-        for (const auto& t : all)
-        {
-            names += " " + t.name;
-        }
         throw FatalError(all.empty() ? "No time directories in case \"" + args.caseDir() + "\": nothing to convert"
-                                     : "The time options select none of the time directories (" + names.substr(1)
+                                     : "The time options select none of the time directories (" + timeNameList(all)
                                            + "): nothing to convert");
     }
     std::vector<std::string> fields;
